@@ -14,8 +14,12 @@ from __future__ import annotations
 import hashlib
 import inspect
 import json
+import threading
 import time
+import weakref
+from collections import OrderedDict
 from collections.abc import Callable, Mapping
+from functools import lru_cache
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -74,17 +78,68 @@ def simulate_case(inputs: CaseInputs) -> dict[str, Any]:
     from ipeep.tpc import simulate
 
     opts = inputs.options
-    restrictions: tuple[Any, ...] = ()
-    if opts.use_curve_speeds:
-        from ipeep.curves import curve_restrictions
-
-        restrictions = tuple(curve_restrictions(inputs.trainset, inputs.corridor))
+    restrictions = curve_speeds(inputs.trainset, inputs.corridor) if opts.use_curve_speeds else ()
     kwargs = {"restrictions": restrictions, "load_factor": opts.load_factor, **opts.control}
-    try:
-        inspect.signature(simulate).bind(inputs.trainset, inputs.corridor, **kwargs)
-    except TypeError as exc:
-        raise InputError(f"simulate does not take these options: {exc}", field="options.control") from None
+    problem = _refused_keywords(tuple(kwargs))
+    if problem:
+        raise InputError(f"simulate does not take these options: {problem}", field="options.control")
     return simulate(inputs.trainset, inputs.corridor, **kwargs).to_dict()
+
+
+CURVE_SPEEDS_KEPT = 8
+"""Curve speed restrictions :func:`curve_speeds` keeps (of the most recent train and route pairs)."""
+_curve_speeds: OrderedDict[tuple[int, int], tuple[Trainset, Corridor, tuple[Any, ...]]] = OrderedDict()
+_curve_speeds_lock = threading.Lock()
+
+
+def curve_speeds(trainset: Trainset, corridor: Corridor) -> tuple[Any, ...]:
+    """The appendix-B curve speed restrictions of a train on a route (:func:`ipeep.curves.curve_restrictions`),
+    worked out once for the cases that share the same validated train and route objects (the models are frozen,
+    and a case cache hands equal overrides the same objects), e.g. cases differing only in the run options.
+
+    Parameters
+    ----------
+    trainset : Trainset
+        The case's train.
+    corridor : Corridor
+        The case's route.
+
+    Returns
+    -------
+    tuple of SpeedRestriction
+        As :func:`ipeep.curves.curve_restrictions` gives them.
+
+    References
+    ----------
+    Appendix B (curve speeds from the permitted unbalance and the carbody roll).
+    """
+    key = (id(trainset), id(corridor))
+    with _curve_speeds_lock:
+        held = _curve_speeds.get(key)
+        if held is not None and held[0] is trainset and held[1] is corridor:
+            _curve_speeds.move_to_end(key)
+            return held[2]
+    from ipeep.curves import curve_restrictions
+
+    restrictions = tuple(curve_restrictions(trainset, corridor))
+    with _curve_speeds_lock:
+        _curve_speeds[key] = (trainset, corridor, restrictions)
+        while len(_curve_speeds) > CURVE_SPEEDS_KEPT:
+            _curve_speeds.popitem(last=False)
+    return restrictions
+
+
+@lru_cache(maxsize=64)
+def _refused_keywords(names: tuple[str, ...]) -> str:
+    """Why :func:`ipeep.tpc.simulate` refuses keyword arguments of these names ("" if it takes them); checked
+    once per set of names (it depends on the names only)."""
+    from ipeep.tpc import simulate
+
+    try:
+        inspect.signature(simulate).bind(None, None, **dict.fromkeys(names))
+    except TypeError as exc:
+        return str(exc)
+    return ""
 
 
 @dataclass(frozen=True)
@@ -174,31 +229,70 @@ _MODELS: dict[str, type[BaseModel]] = {"trainset": Trainset, "corridor": Corrido
                                        "options": RunOptions}
 
 
-class CaseCache:
-    """Validated documents of one chunk, keyed by the overrides that made them (cases share many), and the
-    results of the case function, keyed by :func:`run_key` (cases differing only in costs share a run)."""
+MAX_CACHED = 256
+"""Validated documents, opened documents and results a :class:`CaseCache` keeps (each; the most recently used)."""
 
-    def __init__(self, runs: Mapping[str, Mapping[str, Any]] | None = None) -> None:
-        self.models: dict[str, BaseModel] = {}
-        self.runs: dict[str, Mapping[str, Any]] = dict(runs or {})
-        self.documents: dict[int, tuple[BaseModel, dict[str, Any]]] = {}
+
+class CaseCache:
+    """Validated documents of the cases one worker runs, keyed by the overrides that made them (cases share many),
+    and the results of the case function, keyed by :func:`run_key` (cases differing only in costs share a run).
+
+    A worker keeps one cache for all the chunks of a sweep it runs (:func:`run_chunk`), bounded to the
+    :data:`MAX_CACHED` most recently used entries of each kind; the runs it starts from (the sweep's baseline,
+    :attr:`SweepContext.runs`) are always kept.
+    """
+
+    def __init__(self, runs: Mapping[str, Mapping[str, Any]] | None = None, limit: int = MAX_CACHED) -> None:
+        self.limit = limit
+        self.fixed: dict[str, Mapping[str, Any]] = dict(runs or {})
+        self.models: OrderedDict[str, BaseModel] = OrderedDict()
+        self.computed: OrderedDict[str, Mapping[str, Any]] = OrderedDict()
+        self.documents: OrderedDict[int, tuple[BaseModel, dict[str, Any]]] = OrderedDict()
+
+    @property
+    def runs(self) -> dict[str, Mapping[str, Any]]:
+        """Every run held: the fixed ones and those computed here, by :func:`run_key`."""
+        return {**self.fixed, **self.computed}
+
+    def _keep(self, held: OrderedDict[Any, Any], key: Any, value: Any) -> Any:
+        held[key] = value
+        if len(held) > self.limit:
+            held.popitem(last=False)
+        return value
+
+    def model(self, key: str) -> BaseModel | None:
+        """The validated model cached under ``key`` (None if absent), marked as just used."""
+        found = self.models.get(key)
+        if found is not None:
+            self.models.move_to_end(key)
+        return found
+
+    def keep_model(self, key: str, model: BaseModel) -> BaseModel:
+        """Cache ``model`` under ``key`` (the least recently used entry goes beyond :attr:`limit`)."""
+        return self._keep(self.models, key, model)
 
     def shallow(self, model: BaseModel) -> dict[str, Any]:
-        """A fresh copy of :func:`_shallow` of ``model``, whose dump is made once per chunk.
+        """A fresh copy of :func:`_shallow` of ``model``, whose dump is made once while it stays cached.
 
         A top-level copy suffices: :func:`_set_path` copies every container it descends into.
         """
         held = self.documents.get(id(model))
         if held is None or held[0] is not model:
-            held = self.documents[id(model)] = (model, _shallow(model))
+            held = self._keep(self.documents, id(model), (model, _shallow(model)))
+        else:
+            self.documents.move_to_end(id(model))
         return dict(held[1])
 
     def run(self, fn: CaseFunction, inputs: CaseInputs, overrides: Mapping[str, Any]) -> Mapping[str, Any]:
-        """``fn(inputs)`` for a case of these overrides, computed once per :func:`run_key` in the chunk."""
+        """``fn(inputs)`` for a case of these overrides, computed once per :func:`run_key` while cached."""
         key = run_key(fn, overrides)
-        if key not in self.runs:
-            self.runs[key] = fn(inputs)
-        return self.runs[key]
+        if key in self.fixed:
+            return self.fixed[key]
+        found = self.computed.get(key)
+        if found is None:
+            return self._keep(self.computed, key, fn(inputs))
+        self.computed.move_to_end(key)
+        return found
 
 
 def _is_cost_path(path: str) -> bool:
@@ -274,7 +368,8 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
         choice = overrides.get(root) if root in FILE_AXES else None
         key = json.dumps([choice, by_root[root]], sort_keys=True)
         cache_key = f"{root}:{key}"
-        if cache_key not in cache.models:
+        found = cache.model(cache_key)
+        if found is None:
             base = _chosen(context, root, choice, cache)
             if by_root[root]:
                 doc = cache.shallow(base)
@@ -285,8 +380,8 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
                 except InputError as exc:
                     raise InputError([Problem(p.message, f"{root}.{p.field}" if p.field else root, p.file)
                                       for p in exc.problems]) from None
-            cache.models[cache_key] = base
-        built[root] = cache.models[cache_key]
+            found = cache.keep_model(cache_key, base)
+        built[root] = found
     return CaseInputs(**built)
 
 
@@ -299,17 +394,18 @@ def _chosen(context: SweepContext, root: str, choice: Any, cache: CaseCache) -> 
     if not isinstance(choice, str):
         raise InputError(f"expected a file name, got {choice!r}", field=root, file=context.file)
     key = f"file:{root}:{choice}"
-    if key not in cache.models:
+    found = cache.model(key)
+    if found is None:
         target = resolve_reference(context.folder, choice, f"{root}s")
         if not target.exists():
             known = f" or one of the study's trainsets {sorted(context.study_trainsets)}" \
                 if root == "trainset" and context.study_trainsets else ""
             raise InputError(f"{choice!r} is not a file ({target}){known}", field=root, file=context.file)
         try:
-            cache.models[key] = load(target, _MODELS[root])
+            found = cache.keep_model(key, load(target, _MODELS[root]))
         except InputError as exc:
             raise exc.in_file(str(target)) from None
-    return cache.models[key]
+    return found
 
 
 def _set_path(doc: dict[str, Any], path: str, value: Any, field_name: str, file: str, cache: CaseCache) -> None:
@@ -463,8 +559,26 @@ def run_case(context: SweepContext, case: Case, cache: CaseCache | None = None) 
     return record
 
 
+_local = threading.local()
+"""Per thread: ``shared``, the context whose chunks it runs (weakly held) and their :class:`CaseCache`."""
+
+
+def chunk_cache(context: SweepContext) -> CaseCache:
+    """The cache of this thread for the chunks of ``context``: made at its first chunk and kept for the next.
+
+    A pool or Dask worker is handed the same context object for every chunk of a sweep
+    (:func:`ipeep.sweep.executors.call_shipped`, a scattered context), and so are in-process chunks; a new context
+    (another sweep) starts a new cache, and the cache is dropped with its context.
+    """
+    held = _local.__dict__
+    shared = held.get("shared")
+    if shared is None or shared[0]() is not context:
+        shared = held["shared"] = (weakref.ref(context, lambda _: held.pop("shared", None)), CaseCache(context.runs))
+    return shared[1]
+
+
 def run_chunk(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
     """The records of several cases, run one after the other in this process (the unit of parallel work)."""
-    cache = CaseCache(context.runs)
+    cache = chunk_cache(context)
     return [run_case(context, case, cache) for case in cases]
 

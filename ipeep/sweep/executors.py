@@ -2,20 +2,25 @@
 
 An executor takes a function of ``(context, chunk)`` (a chunk is a list of cases) and yields each chunk's
 records as soon as that chunk completes, in whatever order chunks finish. The context (base models and case
-function) is sent once per chunk to the pool and scattered once to a Dask cluster. At most a few chunks per
-worker are in flight, so an interrupted sweep loses little and memory stays bounded. Dask is imported only
-when a Dask executor is made.
+function) is pickled once per sweep for the pool (:class:`Shipped`: each worker unpickles it once and keeps it
+for the chunks that follow) and scattered once to a Dask cluster. At most a few chunks per worker are in flight,
+so an interrupted sweep loses little and memory stays bounded. Workers pay the first-use costs (imports, the
+unit registry, the compiled kernels) before their first case (:mod:`ipeep.sweep.preload`). Dask is imported
+only when a Dask executor is made.
 """
 
 from __future__ import annotations
 
+import hashlib
 import importlib.util
 import itertools
 import math
 import multiprocessing
 import os
+import pickle
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent import futures
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -26,7 +31,8 @@ ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
 
 IN_FLIGHT_PER_WORKER = 2
 MAX_CHUNK = 64
-PRELOAD = ("ipeep.sweep.cases", "ipeep.tpc", "ipeep.curves", "ipeep.tpc.run", "ipeep.tpc.jit_preload")
+PRELOAD = ("ipeep.sweep.preload",)
+"""Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
 
 
 def chunked(items: Sequence[T], size: int) -> list[list[T]]:
@@ -39,6 +45,46 @@ def chunked(items: Sequence[T], size: int) -> list[list[T]]:
 def default_chunk_size(cases: int, workers: int) -> int:
     """About four chunks per worker, at most ``MAX_CHUNK`` cases each (small per-case overhead, fair balance)."""
     return max(1, min(MAX_CHUNK, math.ceil(cases / (4 * max(1, workers)))))
+
+
+@dataclass(frozen=True)
+class Shipped:
+    """A sweep context pickled once by the parent, named by the hash of its bytes.
+
+    Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
+    only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
+    and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs.
+    """
+
+    token: str
+    payload: bytes
+
+    @classmethod
+    def of(cls, context: Any) -> Shipped:
+        payload = pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL)
+        return cls(hashlib.sha256(payload).hexdigest(), payload)
+
+
+_received: dict[str, Any] = {}
+"""The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
+
+
+def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
+    """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
+    context = _received.get(shipped.token)
+    if context is None:
+        context = pickle.loads(shipped.payload)
+        _received.clear()
+        _received[shipped.token] = context
+    return fn(context, chunk)
+
+
+def call_warmed(fn: ChunkFunction, context: Any, chunk: list[Any]) -> list[dict[str, Any]]:
+    """``fn(context, chunk)`` on a Dask worker, after the worker's first-use costs are paid (importing
+    :mod:`ipeep.sweep.preload` pays them at the worker's first chunk; later imports are free)."""
+    import ipeep.sweep.preload  # noqa: F401
+
+    return fn(context, chunk)
 
 
 class Executor:
@@ -98,10 +144,11 @@ class PoolExecutor(Executor):
         pending: set[futures.Future] = set()
         todo = iter(chunks)
         limit = IN_FLIGHT_PER_WORKER * self.workers
+        shipped = Shipped.of(context)
         try:
             while True:
                 for chunk in todo:
-                    pending.add(self._pool.submit(fn, context, chunk))
+                    pending.add(self._pool.submit(call_shipped, fn, shipped, chunk))
                     if len(pending) >= limit:
                         break
                 if not pending:
@@ -178,14 +225,15 @@ class DaskExecutor(Executor):
         shared = self._client.scatter(context, broadcast=True)
         todo = iter(chunks)
         limit = IN_FLIGHT_PER_WORKER * self.workers
-        first = [self._client.submit(fn, shared, chunk, pure=False) for chunk in itertools.islice(todo, limit)]
+        first = [self._client.submit(call_warmed, fn, shared, chunk, pure=False)
+                 for chunk in itertools.islice(todo, limit)]
         flow = as_completed(first)
         try:
             for future in flow:
                 result = future.result()
                 nxt = next(todo, None)
                 if nxt is not None:
-                    flow.add(self._client.submit(fn, shared, nxt, pure=False))
+                    flow.add(self._client.submit(call_warmed, fn, shared, nxt, pure=False))
                 future.release()
                 yield result
         finally:

@@ -192,7 +192,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
                 if record.get("error"):
                     raise RuntimeError(f"the baseline case fails: {record['error']}")
                 journal.append([record])
-                context = dataclasses.replace(context, runs=cache.runs)  # the chunks' cost outputs reuse it
+                context = dataclasses.replace(context, runs=cache.runs)  # every chunk's cost outputs reuse it
             size = chunk_size or default_chunk_size(len(todo), executor.workers)
             with _progress(len(cases), f"sweep {plan.name}", progress and interactive()) as advance:
                 advance(len(cases) - len(todo))
