@@ -19,8 +19,8 @@ import time
 import weakref
 from collections import OrderedDict
 from collections.abc import Callable, Mapping
-from functools import lru_cache
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -581,4 +581,18 @@ def run_chunk(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
     """The records of several cases, run one after the other in this process (the unit of parallel work)."""
     cache = chunk_cache(context)
     return [run_case(context, case, cache) for case in cases]
+
+
+RUNS_KEY = "runs"
+"""Key of the case function's results on a record of :func:`run_baseline` (taken off before it is journaled)."""
+
+
+def run_baseline(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
+    """:func:`run_chunk` of the baseline case alone, its record also carrying the case function's results of the
+    chunk by :func:`run_key` (under :data:`RUNS_KEY`), for the runner to hand to every later chunk
+    (:attr:`SweepContext.runs`)."""
+    cache = CaseCache(context.runs)
+    records = [run_case(context, case, cache) for case in cases]
+    records[-1][RUNS_KEY] = cache.runs
+    return records
 

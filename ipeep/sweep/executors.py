@@ -11,13 +11,13 @@ only when a Dask executor is made.
 
 from __future__ import annotations
 
-import hashlib
 import importlib.util
 import itertools
 import math
 import multiprocessing
 import os
 import pickle
+import secrets
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent import futures
 from dataclasses import dataclass
@@ -30,6 +30,9 @@ T = TypeVar("T")
 ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
 
 IN_FLIGHT_PER_WORKER = 2
+CHUNKS_PER_WORKER = 8
+"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`): enough
+that the last chunks leave little tail, and a small plan runs in chunks of one case, spread over every worker."""
 MAX_CHUNK = 64
 PRELOAD = ("ipeep.sweep.preload",)
 """Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
@@ -43,17 +46,20 @@ def chunked(items: Sequence[T], size: int) -> list[list[T]]:
 
 
 def default_chunk_size(cases: int, workers: int) -> int:
-    """About four chunks per worker, at most ``MAX_CHUNK`` cases each (small per-case overhead, fair balance)."""
-    return max(1, min(MAX_CHUNK, math.ceil(cases / (4 * max(1, workers)))))
+    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each (small per-chunk
+    overhead: the context goes to each worker once per sweep; fair balance)."""
+    return max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * max(1, workers)))))
 
 
 @dataclass(frozen=True)
 class Shipped:
-    """A sweep context pickled once by the parent, named by the hash of its bytes.
+    """A sweep context pickled once by the parent, with a token new to each sweep.
 
     Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
     only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
-    and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs.
+    and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
+    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
+    the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
     """
 
     token: str
@@ -61,8 +67,7 @@ class Shipped:
 
     @classmethod
     def of(cls, context: Any) -> Shipped:
-        payload = pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL)
-        return cls(hashlib.sha256(payload).hexdigest(), payload)
+        return cls(secrets.token_hex(16), pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL))
 
 
 _received: dict[str, Any] = {}
@@ -168,18 +173,41 @@ class PoolExecutor(Executor):
         float or None
             None where ``/proc`` is not available (not Linux).
         """
+        times = self.worker_cpu_times()
+        return None if times is None else sum(times.values())
+
+    def worker_cpu_times(self) -> dict[int, float] | None:
+        """CPU time [s] each live worker process has used so far, by process id.
+
+        Read from ``/proc/PID/task/*/schedstat`` (each thread's time on a CPU, in nanoseconds) where the kernel
+        keeps it, else from ``/proc/PID/stat`` (user plus system time, in clock ticks of 10 ms).
+
+        Returns
+        -------
+        dict of int to float, or None
+            None where ``/proc`` is not available (not Linux).
+        """
         processes = getattr(self._pool, "_processes", None) or {}
-        total = 0.0
-        for pid in list(processes):
-            try:
-                fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                return None
-            total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-        return total
+        times = {pid: _cpu_seconds(pid) for pid in list(processes)}
+        return None if None in times.values() else times  # type: ignore[return-value]
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _cpu_seconds(pid: int) -> float | None:
+    """CPU time [s] of a live process: its threads' ``schedstat`` (ns), else ``stat`` (ticks); None off Linux."""
+    try:
+        threads = [int(t.read_text().split()[0]) for t in Path(f"/proc/{pid}/task").glob("*/schedstat")]
+    except (OSError, ValueError, IndexError):
+        threads = []
+    if threads:
+        return sum(threads) * 1e-9
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 class DaskExecutor(Executor):

@@ -11,7 +11,15 @@ from typing import Any
 
 from ipeep.errors import InputError, Problem
 from ipeep.io.loader import dump
-from ipeep.sweep.cases import CaseCache, CaseFunction, SweepContext, build_context, case_inputs, run_case, run_chunk
+from ipeep.sweep.cases import (
+    RUNS_KEY,
+    CaseFunction,
+    SweepContext,
+    build_context,
+    case_inputs,
+    run_baseline,
+    run_chunk,
+)
 from ipeep.sweep.executors import Executor, InProcessExecutor, PoolExecutor, chunked, default_chunk_size
 from ipeep.sweep.plan import FILE_AXES, Case, SweepPlan, expand, load_plan, si_value
 from ipeep.sweep.store import Journal, check_output, journal_path, write_table
@@ -151,7 +159,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
     case_function : callable, optional
         Function of a case's inputs returning its results mapping; default :func:`simulate_case`.
     chunk_size : int, optional
-        Cases per unit of parallel work (default: about four chunks per worker, at most 64 cases).
+        Cases per unit of parallel work (default: about eight chunks per worker, at most 64 cases).
     restart : bool
         Discard the journal and run every case again.
     retry_failed : bool
@@ -180,19 +188,20 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
         todo = [c for c in cases if c.id not in done]
         skipped = len(cases) - len(todo)
         own = executor is None
-        if executor is None:  # made first, so that a pool starts while the baseline runs here
+        if executor is None:
             left = len(todo) - (1 if todo and todo[0].baseline else 0)
             executor = InProcessExecutor() if left <= TINY_PLAN else PoolExecutor()
         try:
             if todo and todo[0].baseline:  # the base runs first: if the model refuses it, every case would fail
-                cache = CaseCache()
-                record = run_case(context, todo.pop(0), cache)
+                # on the executor (a pool worker has the compiled kernels this process may not have loaded)
+                [[record]] = list(executor.map_unordered(run_baseline, context, [[todo.pop(0)]]))
+                runs = record.pop(RUNS_KEY)
                 if record.get("error_kind") == "input":
                     raise InputError(f"the baseline case fails: {record['error']}", file=str(plan_file))
                 if record.get("error"):
                     raise RuntimeError(f"the baseline case fails: {record['error']}")
                 journal.append([record])
-                context = dataclasses.replace(context, runs=cache.runs)  # every chunk's cost outputs reuse it
+                context = dataclasses.replace(context, runs=runs)  # every chunk's cost outputs reuse it
             size = chunk_size or default_chunk_size(len(todo), executor.workers)
             with _progress(len(cases), f"sweep {plan.name}", progress and interactive()) as advance:
                 advance(len(cases) - len(todo))

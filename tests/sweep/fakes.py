@@ -37,3 +37,20 @@ def fake_run(inputs: CaseInputs) -> dict:
             "energy_kwh": {"net_input": energy_kwh},
             "intensity": {"wh_per_seat_mile": 1000 * energy_kwh / (t.seats * length / MILE_M)},
             "economics": {"discount_rate": inputs.economics.discount_rate}}
+
+
+def worker_state(context: object, chunk: list) -> list[dict]:
+    """A chunk function reporting, from the process that runs it, which first-use costs were paid before it."""
+    import sys
+
+    from ipeep.tpc import jit
+    from ipeep.units import _unit_scale, registry
+
+    return [{"pid": os.getpid(), "registry_built": registry.cache_info().currsize == 1,
+             "unit_scales": _unit_scale.cache_info().currsize, "kernels": jit.status(),
+             "curve_table_loaded": "ipeep.curves.table" in sys.modules, "context": context, "chunk": chunk}]
+
+
+def pid_run(inputs: CaseInputs) -> dict:
+    """:func:`fake_run` with the id of the process that ran it among the results (output ``process.pid``)."""
+    return {**fake_run(inputs), "process": {"pid": os.getpid()}}

@@ -1,0 +1,112 @@
+"""The work around each case: workers start warm, get the context once per sweep, and share what cases share."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import yaml
+
+from ipeep.data import path as bundled
+from ipeep.sweep import cases as case_module
+from ipeep.sweep.cases import CaseCache, build_context, case_inputs, curve_speeds
+from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call_shipped
+from ipeep.sweep.plan import load_plan
+from ipeep.sweep.runner import run_sweep
+from tests.sweep.fakes import pid_run, worker_state
+
+
+def echo(context: object, chunk: list) -> list:
+    return [context, chunk]
+
+
+def test_a_shipped_context_is_unpickled_once_per_sweep():
+    context = {"base": [1.0, 2.0]}
+    first = Shipped.of(context)
+    a = call_shipped(echo, first, [1])[0]
+    b = call_shipped(echo, first, [2])[0]
+    assert a == context and a is not context and b is a  # the chunks of one sweep share one copy
+    again = call_shipped(echo, Shipped.of(context), [3])[0]
+    assert again == context and again is not a  # another sweep (even of the same context) starts afresh
+
+
+def test_pool_workers_start_with_units_kernels_and_modules_loaded():
+    with PoolExecutor(1) as pool:
+        [state] = next(pool.map_unordered(worker_state, "ctx", [["case"]]))
+    assert state["pid"] != os.getpid() and state["context"] == "ctx" and state["chunk"] == ["case"]
+    assert state["registry_built"] and state["unit_scales"] >= 50 and state["curve_table_loaded"]
+    kernels = state["kernels"]
+    assert kernels["compiled"] or kernels["mode"] == "off" or kernels["error"]
+
+
+def test_case_cache_is_bounded_and_keeps_the_baseline_runs():
+    cache = CaseCache({"base": {"x": 1}}, limit=2)
+    calls = []
+
+    def fn(inputs):
+        calls.append(inputs)
+        return {"x": inputs}
+
+    for overrides in ({"a": 1}, {"a": 2}, {"a": 3}, {"a": 2}):
+        cache.run(fn, overrides["a"], overrides)
+    assert calls == [1, 2, 3]  # {"a": 2} was still held
+    cache.run(fn, 1, {"a": 1})
+    assert calls == [1, 2, 3, 1]  # {"a": 1}, least recently used, had gone
+    assert len(cache.computed) == 2 and cache.runs["base"] == {"x": 1}
+    for i in range(3):
+        cache.keep_model(f"m{i}", object())
+    assert list(cache.models) == ["m1", "m2"] and cache.model("m0") is None
+
+
+def plan_file(tmp_path: Path, axes: list, outputs: list[str]) -> Path:
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(yaml.safe_dump({"kind": "sweep", "name": "shared work", "axes": axes, "outputs": outputs,
+                                    "base": {"study": str(bundled("studies/nec.yaml"))}}))
+    return plan
+
+
+def test_cases_differing_in_costs_share_one_run_across_chunks(tmp_path, monkeypatch):
+    """A worker keeps its case cache from chunk to chunk: a Monte Carlo over costs runs the train once."""
+    import ipeep.tpc
+
+    real, runs = ipeep.tpc.simulate, []
+
+    def counted(*args, **kwargs):
+        runs.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(ipeep.tpc, "simulate", counted)
+    plan = plan_file(tmp_path, [{"path": "trainset.vehicle_types.metroliner.empty_mass", "values": ["90 short_ton"]},
+                                {"path": "economics.discount_rate", "values": [0.05, 0.07, 0.09]}],
+                     ["summary.run_time_s", "cost.life_cycle_cost.npv_usd"])
+    result = run_sweep(plan, tmp_path / "r.csv", executor=InProcessExecutor(), chunk_size=1)
+    assert result.failed == 0 and result.computed == 4
+    assert len(runs) == 2  # the baseline, and the lighter train once for its three one-case chunks
+    npv = [r[result.columns.index("cost.life_cycle_cost.npv_usd")] for r in result.rows]
+    assert len(set(npv)) == 4 and len({r[result.columns.index("summary.run_time_s")] for r in result.rows}) == 2
+
+
+def test_curve_speeds_are_worked_out_once_per_train_and_route(tmp_path):
+    from ipeep.curves import curve_restrictions
+
+    plan = plan_file(tmp_path, [], ["summary.run_time_s"])
+    context = build_context(load_plan(plan), plan)
+    inputs = case_inputs(context, {})
+    first = curve_speeds(inputs.trainset, inputs.corridor)
+    assert first == tuple(curve_restrictions(inputs.trainset, inputs.corridor)) and first
+    assert curve_speeds(inputs.trainset, inputs.corridor) is first
+    other = case_inputs(context, {"trainset.tilt_permitted_unbalance": "6 in"})
+    faster = curve_speeds(other.trainset, inputs.corridor)
+    assert faster is not first and faster == tuple(curve_restrictions(other.trainset, inputs.corridor))
+    assert len(case_module._curve_speeds) <= case_module.CURVE_SPEEDS_KEPT
+
+
+def test_on_a_pool_the_parent_runs_no_case(write_plan, base_dir):
+    """The baseline runs on the pool too (its workers have the compiled kernels loaded; the parent has not)."""
+    plan = write_plan([{"path": "trainset.operation.max_acceleration", "values": ["0.5 mph/s", "1 mph/s"]}],
+                      outputs=["summary.run_time_s", "process.pid"])
+    with PoolExecutor(2) as pool:
+        result = run_sweep(plan, base_dir / "r.csv", executor=pool, case_function=pid_run)
+    pids = [r[result.columns.index("process.pid")] for r in result.rows]
+    assert result.computed == 3 and result.failed == 0 and result.rows[0][1] is True
+    assert os.getpid() not in pids and None not in pids
