@@ -29,6 +29,12 @@ PHYSICAL_STEPS = frozenset({"compatibility and modifications", "curve speed rest
 """The steps of figure 2-1 that read only the trainset, the corridor and the load factor (never the study's
 economic parameters): a draw whose physical inputs equal an earlier draw's reuses their results and runs the
 other steps again."""
+UNREPORTED_STEPS = frozenset({"revenue and benefit-cost", "crashworthiness", "qualitative criteria",
+                              "safety, appeal, environment, operations"})
+"""The steps of figure 2-1 whose results no matrix measure of a draw reads (:func:`ipeep.review.build.measures`
+takes run time and energy from train performance, the life-cycle cost from the cost step, and the curving and
+ride figures from theirs): a draw skips them. A step added to the review later runs in every draw until it is
+listed here."""
 JOURNAL_PREFIX = "uncertainty"
 MEMO_SIZE = 4
 
@@ -93,13 +99,14 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
     from ipeep.io.loader import parse
     from ipeep.model import Corridor, Study, Trainset
     from ipeep.review.build import measures
-    from ipeep.review.process import ReviewContext, TrainReview, steps_until
+    from ipeep.review.process import ReviewContext, TrainReview, convert_rating, rating_plans, steps_until
 
     memo = {} if memo is None else memo
     started = time.process_time()
     loaded = context.loaded
-    steps = steps_until(context.until)
+    steps = [(label, step) for label, step in steps_until(context.until) if label not in UNREPORTED_STEPS]
     by_name = {t.name: t for t in loaded.trainsets}
+    file_keys = {loaded.baseline.name: "baseline", **{t.name: f"candidates.{i}" for i, t in enumerate(loaded.candidates)}}
     ctx = ReviewContext(loaded)
     parsed: dict[tuple, Any] = {}
     outputs: dict[str, dict[str, float | None]] = {}
@@ -125,7 +132,9 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
                 train = _copy_review(*hit)
                 todo = [(label, step) for label, step in steps if label not in PHYSICAL_STEPS]
             else:
-                train = TrainReview(name, "baseline" if k == 0 else "candidate", trainset, trainset)
+                plan = rating_plans(ctx.loaded, [(file_keys[name], trainset)])[name]
+                train = TrainReview(name, "baseline" if k == 0 else "candidate", trainset,
+                                    convert_rating(trainset, plan))
                 todo = list(steps)
             written: set[tuple[str, str]] = set()
             for label, step in todo:
