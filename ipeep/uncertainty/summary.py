@@ -219,11 +219,12 @@ def sensitivity(run: UncertaintyRun, candidate: str, key: str) -> tuple[Driver, 
     ry -= ry.mean()
     denom = np.sqrt((rx ** 2).sum(axis=0) * (ry ** 2).sum())
     rho = np.divide((rx * ry[:, None]).sum(axis=0), denom, out=np.zeros(len(cols)), where=denom > 0)
-    sobol = _rbd_fast(x, y) if len(y) >= SOBOL_MIN_DRAWS else None
-    order = np.argsort(-np.abs(rho), kind="stable")
+    kept = np.argsort(-np.abs(rho), kind="stable")[:TOP_INPUTS * 2]
+    # RBD-FAST estimates each input's index from that input's column alone: only the kept ones are needed
+    sobol = _rbd_fast(x[:, kept], y) if len(y) >= SOBOL_MIN_DRAWS else None
     return tuple(Driver(design.columns[cols[j]].label, float(rho[j]),
-                        None if sobol is None or not math.isfinite(sobol[j]) else float(sobol[j]))
-                 for j in order[:TOP_INPUTS * 2])
+                        None if sobol is None or not math.isfinite(sobol[k]) else float(sobol[k]))
+                 for k, j in enumerate(kept))
 
 
 def _rbd_fast(x: np.ndarray, y: np.ndarray) -> np.ndarray | None:
