@@ -26,9 +26,12 @@ from ipeep.uncertainty.sampling import Design, StudyInputs, drawn_documents, mak
 
 PHYSICAL_STEPS = frozenset({"compatibility and modifications", "curve speed restrictions", "train performance",
                             "curving safety", "ride quality", "crashworthiness"})
-"""The steps of figure 2-1 that read only the trainset, the corridor and the load factor (never the study's
-economic parameters): a draw whose physical inputs equal an earlier draw's reuses their results and runs the
-other steps again."""
+"""The steps of figure 2-1 that read only the physical inputs of a train (:func:`economic` says which are
+not): a draw whose physical inputs equal an earlier draw's reuses their results and runs the other steps
+again."""
+COMPATIBILITY = "compatibility and modifications"
+"""The first step: it makes the reviewed trainset (modified for North American operation) that every later
+step reads, and runs again on a reused draw whose trainset's own economic inputs changed."""
 UNREPORTED_STEPS = frozenset({"revenue and benefit-cost", "crashworthiness", "qualitative criteria",
                               "safety, appeal, environment, operations"})
 """The steps of figure 2-1 whose results no matrix measure of a draw reads (:func:`ipeep.review.build.measures`
@@ -50,6 +53,22 @@ def measure_key(label: str) -> str:
     return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
 
 
+def economic(item: Any) -> bool:
+    """True for an input that only the economic steps read: the study's economic parameters, the corridor's
+    service data (trains per day, patronage, fare) and a vehicle's cost block. No physical model reads them.
+
+    Parameters
+    ----------
+    item : UncertainInput
+    """
+    path = item.path
+    if item.document == "study":
+        return path[0] == "economics"
+    if item.document == "corridor":
+        return path[0] == "service"
+    return len(path) > 2 and path[0] == "vehicle_types" and path[2] == "cost"
+
+
 @dataclass(frozen=True)
 class DrawContext:
     """What every chunk of draws needs: the nominal study, its uncertain inputs and the design's columns."""
@@ -60,10 +79,23 @@ class DrawContext:
     trains: tuple[str, ...]
     until: str | None = None
 
+    def key(self, values: tuple[float, ...], train: str) -> tuple[tuple, tuple]:
+        """A train's drawn physical inputs, and its trainset's own economic inputs (vehicle costs), in a draw.
 
-def _physical(context: DrawContext, values: tuple[float, ...], train: str) -> tuple:
-    return tuple(v for c, v in zip(context.design.columns, values, strict=True)
-                 if train in c.trains and not (c.input.document == "study" and c.input.path[0] == "economics"))
+        Parameters
+        ----------
+        values : tuple of float
+            The draw's input values [SI], one per column.
+        train : str
+        """
+        physical, own = [], []
+        for c, v in zip(self.design.columns, values, strict=True):
+            if train in c.trains:
+                if not economic(c.input):
+                    physical.append(v)
+                elif c.input.document == train:
+                    own.append(v)
+        return tuple(physical), tuple(own)
 
 
 def _copy_review(train: Any, drop: frozenset = frozenset()) -> Any:
@@ -85,6 +117,10 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
         -> dict[str, Any]:
     """Review one draw and return its journal record: the matrix measures of every train (or the error), and
     the CPU time the draw took in its worker.
+
+    A train whose physical inputs equal those of a draw in ``memo`` takes that draw's physical results and
+    runs only the economic steps (and the compatibility step, which makes the reviewed trainset, where its
+    vehicle costs differ); steps no measure reads (:data:`UNREPORTED_STEPS`) are not run.
 
     Parameters
     ----------
@@ -126,16 +162,22 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
             ctx.loaded = dataclasses.replace(loaded, study=obj("study", loaded.study, Study),
                                              corridor=obj("corridor", loaded.corridor, Corridor))
             trainset = obj(name, by_name[name], Trainset)
-            key = (name, _physical(context, values, name))
-            hit = memo.get(key)
-            if hit is not None:
-                train = _copy_review(*hit)
+            physical, own = context.key(values, name)
+            hit = memo.get((name, physical))
+            role = "baseline" if k == 0 else "candidate"
+            if hit is not None and hit[1] == own:
+                train = _copy_review(hit[0])
                 todo = [(label, step) for label, step in steps if label not in PHYSICAL_STEPS]
             else:
                 plan = rating_plans(ctx.loaded, [(file_keys[name], trainset)])[name]
-                train = TrainReview(name, "baseline" if k == 0 else "candidate", trainset,
-                                    convert_rating(trainset, plan))
-                todo = list(steps)
+                train = TrainReview(name, role, trainset, convert_rating(trainset, plan))
+                if hit is None:
+                    todo = list(steps)
+                else:  # the physical results stand; the reviewed trainset carries the drawn vehicle costs
+                    kept = _copy_review(hit[0])
+                    train.results, train.objects, train.missing = kept.results, kept.objects, kept.missing
+                    todo = [(label, step) for label, step in steps
+                            if label == COMPATIBILITY or label not in PHYSICAL_STEPS]
             written: set[tuple[str, str]] = set()
             for label, step in todo:
                 before = _entries(train)
@@ -149,8 +191,7 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
             if hit is None:
                 if len(memo) >= MEMO_SIZE:
                     memo.pop(next(iter(memo)))
-                drop = frozenset(written)
-                memo[key] = (_copy_review(train, drop), drop)
+                memo[(name, physical)] = (_copy_review(train, frozenset(written)), own)
             if k == 0:
                 ctx.baseline = train
             outputs[name] = {measure_key(m.measure): _finite(m.value(train)) for m in measures()}

@@ -43,8 +43,7 @@ def write_study(tmp: Path, *, study: dict | None = None, trainsets: dict | None 
         _set(doc, path, spec)
     (tmp / "studies" / "nec.yaml").write_text(yaml.safe_dump(doc, allow_unicode=True), encoding="utf-8")
     cor = load_document(files["corridors/nec-washington-new-york.yaml"])
-    _set(cor, ("service", "average_fare"), ZERO)
-    for path, spec in (corridor or {}).items():
+    for path, spec in {("service", "average_fare"): ZERO, **(corridor or {})}.items():
         _set(cor, path, spec)
     (tmp / "corridors" / "nec-washington-new-york.yaml").write_text(yaml.safe_dump(cor, allow_unicode=True),
                                                                     encoding="utf-8")

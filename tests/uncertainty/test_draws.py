@@ -146,19 +146,44 @@ def test_a_draw_the_models_refuse_is_recorded_not_fatal(nec_copy):
                for t in r["outputs"].values() for v in t.values() if v is not None)
 
 
+def _drawn_study(loaded, context, index):
+    """The study with draw ``index``'s values written in, loaded as the deterministic review loads a study."""
+    import dataclasses
+
+    from ipeep.io.loader import parse
+    from ipeep.model import Corridor, Study, Trainset
+    from ipeep.uncertainty.sampling import drawn_documents
+
+    values = context.design.draw(index)
+
+    def one(train, document, nominal, model):
+        docs = drawn_documents(context.inputs, context.design, values, train)
+        return parse(docs[document], model, file=document) if document in docs else nominal
+
+    base = loaded.baseline.name
+    return dataclasses.replace(loaded, study=one(base, "study", loaded.study, Study),
+                               corridor=one(base, "corridor", loaded.corridor, Corridor),
+                               baseline=one(base, base, loaded.baseline, Trainset),
+                               candidates=tuple(one(t.name, t.name, t, Trainset) for t in loaded.candidates))
+
+
 def test_reused_physical_steps_give_the_draw_a_full_review_gives(nec_copy):
     from ipeep.uncertainty.draws import DrawContext, evaluate_draw
     from ipeep.uncertainty.sampling import make_design, study_inputs
 
-    loaded = nec_copy(study={("economics", "electricity_price"): "±30 %", ("economics", "discount_rate"): "±20 %"})
+    loaded = nec_copy(study={("economics", "electricity_price"): "±30 %", ("economics", "discount_rate"): "±20 %"},
+                      corridor={("service", "average_fare"): "±20 %"},
+                      trainsets={"tgv-pse": {("vehicle_types", "power_car", "cost", "unit_price"): "±20 %"}})
     inputs = study_inputs(loaded)
     trains = tuple(t.name for t in loaded.trainsets)
     design = make_design(inputs, list(trains), 3, seed=1)
     context = DrawContext(loaded, inputs, design, trains)
     memo: dict = {}
     reused = [evaluate_draw(context, i, design.draw(i), memo) for i in range(3)]
-    assert len(memo) == 2  # one review per train, reused by the later draws
-    fresh = [evaluate_draw(context, i, design.draw(i), {}) for i in range(3)]
-    assert [r["outputs"] for r in reused] == [r["outputs"] for r in fresh]
+    assert len(memo) == 2  # one review per train, its physical results reused by the later draws
+    for i, record in enumerate(reused):  # each equals the whole deterministic review of its drawn files
+        review = review_study(_drawn_study(loaded, context, i))
+        assert record["outputs"] == {t.name: {measure_key(m.measure): m.value(t) for m in measures()}
+                                     for t in review.trains}
     npv = [r["outputs"]["TGV-PSE"]["life_cycle_cost_net_present_value"] for r in reused]
     assert len(set(npv)) == 3
