@@ -142,7 +142,8 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
     loaded = context.loaded
     steps = [(label, step) for label, step in steps_until(context.until) if label not in UNREPORTED_STEPS]
     by_name = {t.name: t for t in loaded.trainsets}
-    file_keys = {loaded.baseline.name: "baseline", **{t.name: f"candidates.{i}" for i, t in enumerate(loaded.candidates)}}
+    file_keys = {loaded.baseline.name: "baseline",
+                 **{t.name: f"candidates.{i}" for i, t in enumerate(loaded.candidates)}}
     ctx = ReviewContext(loaded)
     parsed: dict[tuple, Any] = {}
     outputs: dict[str, dict[str, float | None]] = {}
