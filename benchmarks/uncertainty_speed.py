@@ -92,13 +92,19 @@ def main() -> None:
         write_report(build_document(review, "us", summary), Path(tmp) / "report")
         wall, cpu = time.perf_counter() - wall0, cpu_seconds() - cpu0
     failed = len(summary.failed)
-    draws_cpu = sum(r.get("cpu_s", 0.0) for r in run.records)
-    idle = (draws_cpu / args.workers + cpu) * 1000 / args.draws
+    per_draw_cpu = sorted(r.get("cpu_s", 0.0) for r in run.records)
+    draws_cpu = sum(per_draw_cpu)
+    best, median = per_draw_cpu[0], per_draw_cpu[len(per_draw_cpu) // 2]
     print(f"{args.draws} draws of {len(run.design.columns)} inputs on {run.executor}: {wall:.1f} s wall; "
-          f"{draws_cpu:.1f} s CPU in the draws ({draws_cpu / args.draws * 1000:.0f} ms per draw), {cpu:.1f} s in "
-          f"this process (deterministic review, design, summary, report); {failed} draws refused by the models")
-    print(f"1,000 draws: {wall * 1000 / args.draws:.0f} s wall at this load, {idle:.0f} s on {args.workers} idle "
-          f"cores (CPU time / workers); target 180 s")
+          f"{draws_cpu:.1f} s CPU in the draws ({draws_cpu / args.draws * 1000:.0f} ms per draw on average, "
+          f"median {median * 1000:.0f} ms, best {best * 1000:.0f} ms), {cpu:.1f} s in this process "
+          f"(deterministic review, design, summary, report); {failed} draws refused by the models")
+    # this process's CPU time is counted once, as measured: it grows with N only through the summary and JSON
+    idle = 1000 * draws_cpu / args.draws / args.workers + cpu
+    idle_best = 1000 * best / args.workers + cpu
+    print(f"1,000 draws: {wall * 1000 / args.draws:.0f} s wall at this load (scaled from {args.draws}); on "
+          f"{args.workers} idle cores {idle:.0f} s at the mean CPU time per draw, {idle_best:.0f} s at the best; "
+          f"target 180 s")
     load_after = os.getloadavg()
     print(f"load average before {load_before[0]:.2f} {load_before[1]:.2f} {load_before[2]:.2f}, after "
           f"{load_after[0]:.2f} {load_after[1]:.2f} {load_after[2]:.2f} on {os.cpu_count()} CPUs")
