@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import json
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -13,7 +14,7 @@ import ipeep
 from ipeep.cliutil import EXIT_INPUT, JsonOption, command, console, err_console
 from ipeep.errors import InputError
 
-app = typer.Typer(
+_app = typer.Typer(
     name="ipeep",
     help="Review passenger trains on a rail corridor (FRA IPEEP methodology, 1979).",
     no_args_is_help=True,
@@ -21,19 +22,21 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-# modules whose register(app) adds their commands, in the order of the report
-COMMAND_MODULES = (
-    "ipeep.review.cli",
-    "ipeep.tpc.cli",
-    "ipeep.curves.cli",
-    "ipeep.curving.cli",
-    "ipeep.ride.cli",
-    "ipeep.economics.cli",
-    "ipeep.criteria.cli",
-    "ipeep.sweep.cli",
-    "ipeep.io.cli",
-    "ipeep.compare",
-)
+COMMAND_MODULES = {
+    "review": "ipeep.review.cli",
+    "run": "ipeep.tpc.cli",
+    "curve-speeds": "ipeep.curves.cli",
+    "curving": "ipeep.curving.cli",
+    "ride": "ipeep.ride.cli",
+    "cost": "ipeep.economics.cli",
+    "check": "ipeep.criteria.cli",
+    "sweep": "ipeep.sweep.cli",
+    "import": "ipeep.io.cli",
+    "compare": "ipeep.comparison",
+}
+"""Each model command and the module whose ``register(app)`` adds it, in the order of the report. A command line
+imports only the module of its command (``ipeep run`` does not load the review, the ride model or the sweeps)."""
+_registered: set[str] = set()
 
 
 def _version(value: bool) -> None:
@@ -42,7 +45,7 @@ def _version(value: bool) -> None:
         raise typer.Exit()
 
 
-@app.callback()
+@_app.callback()
 def _root(
     version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
                                           help="print the version and exit")] = False,
@@ -50,7 +53,7 @@ def _root(
     """Review passenger trains on a rail corridor (FRA IPEEP methodology, 1979)."""
 
 
-@app.command()
+@_app.command()
 @command
 def validate(
     files: Annotated[list[Path], typer.Argument(help="input files to check")],
@@ -103,7 +106,7 @@ def check_file(path: Path | str):
     return obj
 
 
-@app.command()
+@_app.command()
 @command
 def schema(kind: Annotated[str, typer.Argument(help="trainset, corridor, study, vehicle or sweep")]) -> None:
     """Print the JSON Schema of an input kind."""
@@ -119,7 +122,7 @@ def schema(kind: Annotated[str, typer.Argument(help="trainset, corridor, study, 
     typer.echo(json.dumps(document, indent=2))
 
 
-@app.command()
+@_app.command()
 @command
 def examples(
     copy: Annotated[Path | None, typer.Option("--copy", help="copy the bundled files into DIR")] = None,
@@ -157,10 +160,30 @@ def examples(
         write_json_atomic(json_path, {"examples": listing})
 
 
-for _module in COMMAND_MODULES:
-    importlib.import_module(_module).register(app)
+def register_commands(names: list[str] | None = None) -> typer.Typer:
+    """Add the model commands ``names`` (all by default) to the application, once each; returns it.
+
+    Parameters
+    ----------
+    names : list of str, optional
+        Keys of :data:`COMMAND_MODULES`.
+    """
+    for name, module in COMMAND_MODULES.items():
+        if (names is None or name in names) and name not in _registered:
+            importlib.import_module(module).register(_app)
+            _registered.add(name)
+    return _app
+
+
+def __getattr__(name: str) -> typer.Typer:
+    # ``ipeep.cli.app``: the application with every command, as tests and documentation tools need it
+    if name == "app":
+        return register_commands()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def main() -> None:
-    """Entry point of the ``ipeep`` script."""
-    app()
+    """Entry point of the ``ipeep`` script: registers the command the line names (every command for ``--help``
+    or an unknown name), then runs it."""
+    words = [arg for arg in sys.argv[1:] if not arg.startswith("-")]
+    register_commands([words[0]] if words and words[0] in COMMAND_MODULES else None)()

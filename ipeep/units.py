@@ -12,10 +12,13 @@ by a 100-ft *chord* (AREMA Manual for Railway Engineering, ch. 5), so
 
 from __future__ import annotations
 
+import json
 import math
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cache, lru_cache
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 from pydantic import BeforeValidator, PlainSerializer, WithJsonSchema
@@ -52,6 +55,21 @@ def registry() -> pint.UnitRegistry:
     ureg.define("psf = pound_force / foot ** 2")
     ureg.define("volt_ampere_reactive = volt * ampere = var = VAr")
     return ureg
+
+
+UNIT_TABLE = Path(__file__).resolve().parent / "data" / "units" / "pint-answers.json"
+"""pint's own answers for the units of the bundled files (:func:`build_unit_table`), so that a run on bundled or
+similar data reads its quantities and prints its tables without importing pint (half a second of a cold start)."""
+
+
+@cache
+def _unit_table() -> dict[str, Any]:
+    """The table of :data:`UNIT_TABLE`; empty if it cannot be read (every lookup then goes to pint)."""
+    try:
+        table = json.loads(UNIT_TABLE.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return table if isinstance(table, dict) else {}
 
 
 @dataclass(frozen=True)
@@ -252,7 +270,8 @@ def _parse_text(value: str, kind: str) -> float:
 
     Text of the form "number unit" (with no sum or difference in the unit) is the number times the unit's SI
     scale, which pint works out once per unit and kind; anything else, temperatures (offset units) and every
-    error go through pint in full. Both are cached: input files repeat their quantities.
+    error go through pint in full. Both are cached, and pint's answers for the bundled files' units and texts are
+    read from :data:`UNIT_TABLE` without importing pint.
     """
     check_quantity_text(value)
     match = _NUMBER_UNIT.fullmatch(value)
@@ -264,12 +283,17 @@ def _parse_text(value: str, kind: str) -> float:
         else:
             if math.isfinite(magnitude):
                 return magnitude
-    return _parse_with_pint(value, kind)
+    known = _unit_table().get("whole", {}).get(kind, {}).get(value)
+    return known if isinstance(known, float) else _parse_with_pint(value, kind)
 
 
 @lru_cache(maxsize=4096)
 def _unit_scale(unit: str, kind: str) -> float:
-    """SI value of one ``unit`` of ``kind`` (checked like any quantity)."""
+    """SI value of one ``unit`` of ``kind`` (checked like any quantity): pint's answer, from the table of
+    :data:`UNIT_TABLE` where it holds the unit."""
+    scale = _unit_table().get("scale", {}).get(kind, {}).get(unit)
+    if isinstance(scale, float):
+        return scale
     return _parse_with_pint(f"1 {unit}", kind)
 
 
@@ -361,9 +385,16 @@ def convert(value_si: float, kind: str, units: str = "us") -> tuple[float, str]:
     target = spec.us_unit if units == "us" else spec.si_display
     if not target or target == spec.si_unit:
         return value_si, unit_symbol(target)
-    ureg = registry()
-    base = "radian" if kind == "angle" else spec.si_unit
-    q = ureg.Quantity(value_si, base).to(target)
+    known = _unit_table().get("convert", {}).get(kind, {}).get(units)
+    if known is not None:
+        factor, symbol = known
+        return value_si * factor, symbol
+    return _convert_with_pint(value_si, kind, target)
+
+
+def _convert_with_pint(value_si: float, kind: str, target: str) -> tuple[float, str]:
+    base = "radian" if kind == "angle" else KINDS[kind].si_unit
+    q = registry().Quantity(value_si, base).to(target)
     return float(q.magnitude), f"{q.units:~P}"
 
 
@@ -382,7 +413,100 @@ def unit_symbol(unit: str) -> str:
     """
     if not unit:
         return unit
-    return f"{registry().Unit(unit):~P}"
+    known = _unit_table().get("symbol", {}).get(unit)
+    return known if isinstance(known, str) else f"{registry().Unit(unit):~P}"
+
+
+def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
+    """pint's answers for the units in ``texts`` and for every display conversion: the table of
+    :data:`UNIT_TABLE`.
+
+    Parameters
+    ----------
+    texts : iterable of str
+        Quantity texts (``"120 mph"``); each unit written in one of the forms :func:`parse_quantity` reads as
+        "number unit" is looked up for every kind whose dimension it has.
+
+    Returns
+    -------
+    dict
+        ``scale[kind][unit]``: the SI value of one unit [SI]; ``convert[kind][units]``: the factor from SI to
+        the display unit and its symbol, so that ``value * factor`` is what pint's ``to`` gives;
+        ``symbol[unit]``: the printed symbol of a unit; ``whole[kind][text]``: the SI value of a text that is
+        not "number unit" (a sum, ``"2 h + 40 min"``) or is a temperature (offset units are not a scale) [SI];
+        ``pint``: the version that answered.
+
+    References
+    ----------
+    pint's default unit definitions (``default_en.txt``), which follow NIST SP 811 (2008), appendix B.
+    """
+    import pint
+
+    units = set()
+    for text in texts:
+        match = _NUMBER_UNIT.fullmatch(text)
+        if match is not None and match.group(2).strip() and len(text) <= MAX_QUANTITY_CHARS:
+            units.add(match.group(2))
+    whole: dict[str, dict[str, float]] = {}
+    for text in texts:
+        match = _NUMBER_UNIT.fullmatch(text)
+        for kind in ("temperature",) if match is not None else KINDS:
+            try:
+                whole.setdefault(kind, {})[text] = _parse_with_pint(text, kind)
+            except InputError:
+                continue
+    scale: dict[str, dict[str, float]] = {}
+    for kind in KINDS:
+        if kind == "temperature":
+            continue
+        for unit in sorted(units):
+            try:
+                value = _parse_with_pint(f"1 {unit}", kind)
+            except InputError:
+                continue
+            scale.setdefault(kind, {})[unit] = value
+    convert_table: dict[str, dict[str, list[Any]]] = {}
+    symbols = {}
+    for kind, spec in KINDS.items():
+        for units_name, target in (("us", spec.us_unit), ("si", spec.si_display)):
+            if target:
+                symbols[target] = f"{registry().Unit(target):~P}"
+            if target and target != spec.si_unit and kind != "temperature":
+                convert_table.setdefault(kind, {})[units_name] = list(_convert_with_pint(1.0, kind, target))
+    return {"provenance": "pint's own answers, written by `python -m ipeep.units`: ipeep reads them instead of "
+                          "importing pint; tests/test_units.py checks every entry against pint",
+            "pint": pint.__version__, "scale": scale, "whole": {k: v for k, v in whole.items() if v},
+            "convert": convert_table, "symbol": symbols}
+
+
+def _bundled_texts() -> list[str]:
+    """Every string value of the bundled input files and every text default of the schemas."""
+    import yaml
+
+    import ipeep.model  # noqa: F401  (defines every schema)
+    from ipeep.data import DATA_DIR
+    from ipeep.model.base import Spec
+
+    texts: list[str] = []
+    models = [Spec]
+    while models:
+        model = models.pop()
+        models.extend(model.__subclasses__())
+        texts.extend(f.default for f in model.model_fields.values() if isinstance(f.default, str))
+
+    def walk(node: Any) -> None:
+        if isinstance(node, str):
+            texts.append(node)
+        elif isinstance(node, dict):
+            for item in node.values():
+                walk(item)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    for path in sorted(DATA_DIR.rglob("*.yaml")):
+        walk(yaml.safe_load(path.read_text(encoding="utf-8")))
+    return texts
 
 
 _PER_SI = {"car-mile": ("car-km", MILE_M / 1000.0), "seat-mile": ("seat-km", MILE_M / 1000.0),
@@ -553,3 +677,10 @@ QuadraticDrag = _quantity_type("quadratic_drag")
 Temperature = _quantity_type("temperature")
 Angle = _quantity_type("angle")
 Ratio = _quantity_type("ratio")
+
+
+if __name__ == "__main__":
+    from ipeep.io.output import write_text_atomic
+
+    UNIT_TABLE.parent.mkdir(exist_ok=True)
+    write_text_atomic(UNIT_TABLE, json.dumps(build_unit_table(_bundled_texts()), indent=1, sort_keys=True) + "\n")

@@ -137,3 +137,38 @@ def test_sums_and_offsets_take_the_full_parser():
     assert parse_quantity("32 degF", "temperature") == pytest.approx(273.15)
     with pytest.raises(InputError, match="has no unit"):
         parse_quantity("5", "speed")
+
+
+def test_the_unit_table_holds_pints_own_answers():
+    """Every entry of the bundled table (read instead of importing pint) is what pint answers now, and the table
+    covers every unit and text of the bundled files and schema defaults, so a run on bundled data never loads
+    pint."""
+    from ipeep.units import _bundled_texts, _unit_table, build_unit_table
+
+    table = _unit_table()
+    fresh = build_unit_table(_bundled_texts())
+    for section in ("scale", "whole", "convert", "symbol"):
+        assert table[section] == fresh[section], section
+    assert table["convert"]["speed"]["us"] == [pytest.approx(1 / 0.44704, rel=1e-15), "mph"]
+    assert table["whole"]["temperature"]["-40 degF"] == pytest.approx(233.15, rel=1e-15)
+
+
+def test_a_run_on_bundled_data_does_not_import_pint():
+    import subprocess
+    import sys
+
+    code = ("import sys, ipeep\nfrom ipeep.data import bundled_files\nfrom ipeep.units import display\n"
+            "for name in bundled_files(): ipeep.load(name)\n"
+            "for kind in ('speed', 'mass', 'energy', 'money_per_energy'): display(1.0, kind, 'us'); "
+            "display(1.0, kind, 'si')\n"
+            "print('pint' in sys.modules, 'pandas' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120)
+    assert out.stdout.split() == ["False", "False"]
+
+
+def test_units_outside_the_table_go_to_pint():
+    from ipeep.units import _unit_table
+
+    assert "yard" not in str(_unit_table())
+    assert parse_quantity("3 yard", "distance") == pytest.approx(3 * 0.9144, rel=1e-15)
+    assert convert(1.0, "temperature", "us") == (pytest.approx(-457.87), "°F")

@@ -11,6 +11,7 @@ import json
 import os
 import stat
 import tomllib
+from importlib import import_module
 from pathlib import Path
 from typing import Any, BinaryIO
 
@@ -258,15 +259,15 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
         One problem per invalid field, each naming the field path (with a close match for unknown fields).
     """
     if model is None:
-        kinds = input_kinds()
+        kinds = list(INPUT_KINDS)
         kind = data.get("kind")
         if kind is None:
             raise InputError(f"missing field 'kind' (one of {', '.join(kinds)})", field="kind", file=file)
         if not isinstance(kind, str) or kind not in kinds:
-            hint = _suggest(str(kind), list(kinds))
+            hint = _suggest(str(kind), kinds)
             raise InputError(f"unknown kind {kind!r}{hint}; expected one of {', '.join(kinds)}",
                              field="kind", file=file)
-        model = kinds[kind]
+        model = input_model(kind)
     from ipeep.uncertainty.inputs import nominal_document
 
     try:
@@ -277,12 +278,22 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
         raise InputError("document is nested too deeply", file=file) from None
 
 
-def input_kinds() -> dict[str, type[BaseModel]]:
-    """Every input kind a file may declare with ``kind:``: the model kinds and the sweep plan."""
-    from ipeep.model import KINDS
-    from ipeep.model.sweep import SweepPlan
+INPUT_KINDS = {"trainset": ("ipeep.model.trainset", "Trainset"), "corridor": ("ipeep.model.corridor", "Corridor"),
+               "study": ("ipeep.model.study", "Study"), "vehicle": ("ipeep.model.vehicle", "Vehicle"),
+               "sweep": ("ipeep.model.sweep", "SweepPlan")}
+"""Every input kind a file may declare with ``kind:`` and the module and class of its schema, imported when a
+file of that kind is read (a run builds the trainset and corridor schemas only)."""
 
-    return {**KINDS, "sweep": SweepPlan}
+
+def input_model(kind: str) -> type[BaseModel]:
+    """The schema of an input kind (a key of :data:`INPUT_KINDS`)."""
+    module, name = INPUT_KINDS[kind]
+    return getattr(import_module(module), name)
+
+
+def input_kinds() -> dict[str, type[BaseModel]]:
+    """Every input kind a file may declare with ``kind:`` and its schema: the model kinds and the sweep plan."""
+    return {kind: input_model(kind) for kind in INPUT_KINDS}
 
 
 def find_input(arg: str | Path, folder: str = "") -> Path:

@@ -1,14 +1,15 @@
-"""Validated input schemas (pydantic v2): SI floats inside, quantities with units in files."""
+"""Validated input schemas (pydantic v2): SI floats inside, quantities with units in files.
 
-from ipeep.model.corridor import Corridor, Curve, Grade, ScheduleTarget, SpeedLimit, Station
-from ipeep.model.study import Economics, Study
-from ipeep.model.suspension import Suspension
-from ipeep.model.trainset import Braking, Propulsion, PropulsionType, RatingBasis, Resistance, Trainset
-from ipeep.model.vehicle import Vehicle, VehicleType
+The schemas are imported on first use, so that a command builds only those it reads (a run needs the trainset and
+the corridor, not the study).
+"""
 
-KINDS = {"trainset": Trainset, "corridor": Corridor, "study": Study, "vehicle": Vehicle}
-"""Input kinds by the value of a file's top-level ``kind`` field."""
+from ipeep._lazy import lazy_exports
 
-__all__ = ["KINDS", "Braking", "Corridor", "Curve", "Economics", "Grade", "Propulsion", "PropulsionType",
-           "RatingBasis", "Resistance", "ScheduleTarget", "SpeedLimit", "Station", "Study", "Suspension", "Trainset",
-           "Vehicle", "VehicleType"]
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    "corridor": ("Corridor", "Curve", "Grade", "ScheduleTarget", "SpeedLimit", "Station"),
+    "study": ("Economics", "Study"),
+    "suspension": ("Suspension",),
+    "trainset": ("Braking", "Propulsion", "PropulsionType", "RatingBasis", "Resistance", "Trainset"),
+    "vehicle": ("Vehicle", "VehicleType"),
+})

@@ -22,7 +22,7 @@ class Spec(BaseModel):
     both sides (a meta-test checks that every numeric field of every schema is bounded).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True, allow_inf_nan=False, defer_build=True)
 
 
 Count = Annotated[int, Field(ge=0, le=MAX_COUNT)]

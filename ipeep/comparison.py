@@ -13,21 +13,23 @@ References
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import pandas as pd
 import typer
 
 from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as
 from ipeep.errors import InputError
-from ipeep.frames import frame
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
 from ipeep.tpc.run import DEFAULT_STEP_S, Run, simulate
 from ipeep.units import MILE_M, US_GALLON_M3, display
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 MAX_TRAINS = 20
 """Trains one comparison accepts (a table and overlaid plots stay readable)."""
@@ -49,6 +51,8 @@ class Comparison:
         """One row per train (indexed by name): run and running time [s], top and average speed [m/s], net
         energy [kWh], intensities, fuel [US gal], seats, mass [kg], and each train's run-time difference [s]
         and net-energy difference [%] from the first."""
+        from ipeep.frames import frame
+
         rows = []
         t0 = self.runs[0].summary["run_time_s"]
         e0 = self.runs[0].energy["net_input"]
@@ -72,6 +76,8 @@ class Comparison:
         **step : float
             ``every_s`` or ``every_m`` for a constant step (:meth:`ipeep.tpc.run.Run.to_frame`).
         """
+        import pandas as pd
+
         parts = []
         for label, run in zip(self.labels, self.runs, strict=True):
             df = run.to_frame(**step)
@@ -205,8 +211,8 @@ def _print(result: Comparison, units: str) -> None:
                       display(row["top_speed_m_per_s"], "speed", units, 1),
                       display(row["average_speed_m_per_s"], "speed", units, 1), f"{row['net_input_kwh']:,.0f} kWh",
                       f"{row['net_input_difference_percent']:+.1f} %", f"{row['kwh_per_car_mile'] * scale:.2f}",
-                      "-" if pd.isna(row["wh_per_seat_mile"]) else f"{row['wh_per_seat_mile'] * scale:.1f}",
-                      "-" if pd.isna(fuel) else display(fuel * US_GALLON_M3, "volume", units, 0))
+                      "-" if math.isnan(row["wh_per_seat_mile"]) else f"{row['wh_per_seat_mile'] * scale:.1f}",
+                      "-" if math.isnan(fuel) else display(fuel * US_GALLON_M3, "volume", units, 0))
     console.print(table)
     console.print(f"distance {display(result.runs[0].summary['distance_m'], 'distance', units, 1)}; "
                   f"{sum(1 for s in result.runs[0].stations if s['stop'])} stops", highlight=False)

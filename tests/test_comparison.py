@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 import ipeep
 from ipeep.cli import app
-from ipeep.compare import compare
+from ipeep.comparison import compare
 from ipeep.curves import curve_restrictions
 from ipeep.data import bundled_files
 
