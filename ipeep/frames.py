@@ -9,6 +9,10 @@ its unit in words (``"m/s"``, ``"kWh"``, ``"-"`` for a ratio, ``""`` for a label
 motion: within each step the acceleration is constant (``v`` linear in time, ``v^2`` linear in distance,
 sec. A.2 of the report), the per-step effort and power are held, and the cumulative energy is linear in time.
 
+Each builder takes the result it views (a :class:`ipeep.tpc.run.Run`, a
+:class:`ipeep.curving.truck.CurvingResult`, ...) without importing its module: the results' ``to_frame()``
+methods import this one, so the arrows run one way.
+
 References
 ----------
 .. [1] FRA (1979), *IPEEP Methodology*, sec. A.1.2 (outputs of the TPC) and A.2 (integration).
@@ -18,20 +22,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from ipeep.errors import InputError
-
-if TYPE_CHECKING:
-    from ipeep.curves.table import CurveTable
-    from ipeep.curving.safety import SafetyAssessment
-    from ipeep.curving.truck import CurvingResult
-    from ipeep.economics.lcc import LifeCycleCost
-    from ipeep.ride.comfort import RideResult
-    from ipeep.tpc.run import Run
 
 SUFFIX_UNITS = (("_m_per_s2", "m/s²"), ("_m_per_s", "m/s"), ("_kwh", "kWh"), ("_kw", "kW"), ("_usd", "USD"),
                 ("_g2_per_hz", "g²/Hz"), ("_hz", "Hz"), ("_kg", "kg"), ("_m", "m"), ("_s", "s"), ("_n", "N"),
@@ -84,7 +80,7 @@ def frame(data: Mapping[str, Any] | Sequence[Mapping[str, Any]], *, index: str |
 
 
 # ------------------------------------------------------------------------------------------------ runs
-def run_frame(run: Run) -> pd.DataFrame:
+def run_frame(run: Any) -> pd.DataFrame:
     """The trajectory at its nodes, with the columns of :attr:`ipeep.tpc.run.Trajectory.COLUMNS` (SI): the
     same layout as ``ipeep run --csv``.
 
@@ -95,7 +91,7 @@ def run_frame(run: Run) -> pd.DataFrame:
     return frame({c: np.asarray(getattr(t, c), dtype=float) for c in t.COLUMNS})
 
 
-def stations_frame(run: Run) -> pd.DataFrame:
+def stations_frame(run: Any) -> pd.DataFrame:
     """One row per station passed: ``position_m``, ``arrival_s``, ``departure_s``, ``dwell_s``, ``stop``."""
     df = frame([{**s, "dwell_s": s["departure_s"] - s["arrival_s"]} for s in run.stations], index="name",
                labels=("stop",))
@@ -103,12 +99,12 @@ def stations_frame(run: Run) -> pd.DataFrame:
     return df
 
 
-def segments_frame(run: Run) -> pd.DataFrame:
+def segments_frame(run: Any) -> pd.DataFrame:
     """Station-to-station legs between stops (see :meth:`ipeep.tpc.run.Run.segments`)."""
     return frame(run.segments(), labels=("from", "to"))
 
 
-def ledger_frame(run: Run) -> pd.DataFrame:
+def ledger_frame(run: Any) -> pd.DataFrame:
     """The energy ledger of figure A-3, one row per term with its value [kWh] (the fuel burnt in US gallons
     in ``attrs["fuel_gallons"]``).
 
@@ -132,7 +128,7 @@ LOSS_TERMS = ("auxiliaries", "power_conditioner_losses", "motor_losses", "gear_l
 """The sinks of the ledger, in the order of figure A-3."""
 
 
-def energy_flow(run: Run) -> list[tuple[str, float, str]]:
+def energy_flow(run: Any) -> list[tuple[str, float, str]]:
     """The ledger as a flow: ``(term, kWh, side)`` with side ``supply``, ``loss`` or ``return``.
 
     Supplies (left side of the balance, :mod:`ipeep.tpc.ledger`) are the gross input drawn from the line or
@@ -164,7 +160,7 @@ def energy_flow(run: Run) -> list[tuple[str, float, str]]:
     return out
 
 
-def resample(run: Run, *, every_s: float | None = None, every_m: float | None = None) -> pd.DataFrame:
+def resample(run: Any, *, every_s: float | None = None, every_m: float | None = None) -> pd.DataFrame:
     """The trajectory at a constant step in time or distance, so that runs compare row by row.
 
     Parameters
@@ -231,7 +227,7 @@ def resample(run: Run, *, every_s: float | None = None, every_m: float | None = 
 
 
 # ------------------------------------------------------------------------------------------ other models
-def curve_table_frame(table: CurveTable) -> pd.DataFrame:
+def curve_table_frame(table: Any) -> pd.DataFrame:
     """The appendix B table, one row per curve and vehicle (the columns of ``CurveTable.csv_rows``)."""
     header, rows = table.csv_rows()
     df = pd.DataFrame(rows, columns=header)
@@ -242,7 +238,7 @@ def curve_table_frame(table: CurveTable) -> pd.DataFrame:
     return frame(df.to_dict("list"), labels=("name", "vehicle", "limiting_criterion", "lowest_of_curve"))
 
 
-def safety_frame(assessment: SafetyAssessment) -> pd.DataFrame:
+def safety_frame(assessment: Any) -> pd.DataFrame:
     """The sec. 2.5 criteria of one curving assessment: ``value``, ``limit``, ``utilisation``, ``margin``,
     ``passed``, ``truck`` and ``where`` of the worst value, indexed by criterion."""
     df = frame([c.to_dict() for c in assessment.criteria], index="name",
@@ -252,13 +248,19 @@ def safety_frame(assessment: SafetyAssessment) -> pd.DataFrame:
     return df
 
 
-def wheels_frame(result: CurvingResult) -> pd.DataFrame:
+def wheels_frame(result: Any, wheels: Sequence[str]) -> pd.DataFrame:
     """The wheels of one truck's curving equilibrium (appendix C), indexed ``front_outer`` ... ``rear_inner``:
     lateral creep, longitudinal creep, flange, gravitational, total lateral and vertical forces on the rail [N]
-    (lateral positive outward), ``l_over_v`` and ``load_ratio``."""
-    from ipeep.curving.truck import WHEELS
+    (lateral positive outward), ``l_over_v`` and ``load_ratio``.
 
-    cols = {"wheel": list(WHEELS), "lateral_creep_n": result.lateral_creep_n,
+    Parameters
+    ----------
+    result : ipeep.curving.truck.CurvingResult
+        One truck's equilibrium.
+    wheels : sequence of str
+        The wheels' names, in the order of the result's arrays (:data:`ipeep.curving.truck.WHEELS`).
+    """
+    cols = {"wheel": list(wheels), "lateral_creep_n": result.lateral_creep_n,
             "longitudinal_creep_n": result.longitudinal_creep_n, "flange_n": result.flange_n,
             "gravitational_n": result.gravitational_n, "lateral_n": result.lateral_n,
             "vertical_n": result.vertical_n, "l_over_v": result.l_over_v, "load_ratio": result.load_ratio}
@@ -268,7 +270,7 @@ def wheels_frame(result: CurvingResult) -> pd.DataFrame:
     return df
 
 
-def ride_bands_frame(result: RideResult) -> pd.DataFrame:
+def ride_bands_frame(result: Any) -> pd.DataFrame:
     """Third-octave rms accelerations [g] of every position, one row per band, columns
     ``<position>_vertical_g`` and ``<position>_lateral_g``, indexed by the band centre [Hz]."""
     cols: dict[str, Any] = {"centre_hz": result.bands.centre_hz, "nominal_hz": result.bands.nominal_hz,
@@ -287,7 +289,7 @@ CASH_FLOWS = ("capital_usd", "operation_support_usd", "maintenance_usd", "energy
               "salvage_flow_usd", "total_usd", "discounted_usd")
 
 
-def cash_flow_frame(lcc: LifeCycleCost) -> pd.DataFrame:
+def cash_flow_frame(lcc: Any) -> pd.DataFrame:
     """Yearly cash flows of a life-cycle cost [USD], indexed by year, with ``cumulative_discounted_usd``."""
     cols = {"year": np.asarray(lcc.years, dtype=int), **{c: np.asarray(getattr(lcc, c), dtype=float)
                                                          for c in CASH_FLOWS}}

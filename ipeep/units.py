@@ -473,40 +473,10 @@ def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
                 symbols[target] = f"{registry().Unit(target):~P}"
             if target and target != spec.si_unit and kind != "temperature":
                 convert_table.setdefault(kind, {})[units_name] = list(_convert_with_pint(1.0, kind, target))
-    return {"provenance": "pint's own answers, written by `python -m ipeep.units`: ipeep reads them instead of "
+    return {"provenance": "pint's own answers, written by `python -m ipeep.io.unit_table`: ipeep reads them instead of "
                           "importing pint; tests/test_units.py checks every entry against pint",
             "pint": pint.__version__, "scale": scale, "whole": {k: v for k, v in whole.items() if v},
             "convert": convert_table, "symbol": symbols}
-
-
-def _bundled_texts() -> list[str]:
-    """Every string value of the bundled input files and every text default of the schemas."""
-    import yaml
-
-    import ipeep.model  # noqa: F401  (defines every schema)
-    from ipeep.data import DATA_DIR
-    from ipeep.model.base import Spec
-
-    texts: list[str] = []
-    models = [Spec]
-    while models:
-        model = models.pop()
-        models.extend(model.__subclasses__())
-        texts.extend(f.default for f in model.model_fields.values() if isinstance(f.default, str))
-
-    def walk(node: Any) -> None:
-        if isinstance(node, str):
-            texts.append(node)
-        elif isinstance(node, dict):
-            for item in node.values():
-                walk(item)
-        elif isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    for path in sorted(DATA_DIR.rglob("*.yaml")):
-        walk(yaml.safe_load(path.read_text(encoding="utf-8")))
-    return texts
 
 
 _PER_SI = {"car-mile": ("car-km", MILE_M / 1000.0), "seat-mile": ("seat-km", MILE_M / 1000.0),
@@ -677,10 +647,3 @@ QuadraticDrag = _quantity_type("quadratic_drag")
 Temperature = _quantity_type("temperature")
 Angle = _quantity_type("angle")
 Ratio = _quantity_type("ratio")
-
-
-if __name__ == "__main__":
-    from ipeep.io.output import write_text_atomic
-
-    UNIT_TABLE.parent.mkdir(exist_ok=True)
-    write_text_atomic(UNIT_TABLE, json.dumps(build_unit_table(_bundled_texts()), indent=1, sort_keys=True) + "\n")

@@ -143,10 +143,11 @@ def test_the_unit_table_holds_pints_own_answers():
     """Every entry of the bundled table (read instead of importing pint) is what pint answers now, and the table
     covers every unit and text of the bundled files and schema defaults, so a run on bundled data never loads
     pint."""
-    from ipeep.units import _bundled_texts, _unit_table, build_unit_table
+    from ipeep.io.unit_table import bundled_texts
+    from ipeep.units import _unit_table, build_unit_table
 
     table = _unit_table()
-    fresh = build_unit_table(_bundled_texts())
+    fresh = build_unit_table(bundled_texts())
     for section in ("scale", "whole", "convert", "symbol"):
         assert table[section] == fresh[section], section
     assert table["convert"]["speed"]["us"] == [pytest.approx(1 / 0.44704, rel=1e-15), "mph"]

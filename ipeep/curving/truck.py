@@ -521,7 +521,7 @@ class CurvingResult:
         (:func:`ipeep.frames.wheels_frame`)."""
         from ipeep.frames import wheels_frame
 
-        return wheels_frame(self)
+        return wheels_frame(self, WHEELS)
 
     def to_dict(self) -> dict:
         """JSON-ready summary in SI, unit-suffixed keys."""
