@@ -131,6 +131,16 @@ def report(label: str, m: dict[str, Any]) -> None:
           f"{m['cases'] / m['cpu_s']:6.1f} runs/CPU-s{pool}")
 
 
+def fork_server_cpu() -> float | None:
+    """CPU time [s] the pool's fork server has used (its imports and preloads), None where it is not known."""
+    from multiprocessing import forkserver
+
+    from ipeep.sweep.executors import _cpu_seconds
+
+    pid = getattr(getattr(forkserver, "_forkserver", None), "_forkserver_pid", None)
+    return None if pid is None else _cpu_seconds(pid)
+
+
 def load() -> str:
     return f"load average {', '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} cores"
 
@@ -162,6 +172,10 @@ def main() -> None:
               "counted, the workers' first chunk is)")
         with TimedPool(2) as pool:
             report("bundled nec-mass", measured(small, folder / "fresh.csv", pool))
+        server = fork_server_cpu()
+        if server is not None:
+            print(f"  the fork server's own start-up, paid once per process before its first pool: {server:.2f} "
+                  "CPU-s (importing ipeep, pint and numba, the unit registry, loading the compiled kernels)")
         fixed = measured(small, folder / "fixed.csv", InProcessExecutor())
     per_case = figures[plans[1][0], 2]
     parent_fixed = fixed["cpu_s"] - fixed["cases"] * (per_case["cpu_s"] / per_case["cases"])
