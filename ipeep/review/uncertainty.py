@@ -104,6 +104,12 @@ def _value_text(item: UncertainInput, value: float, units: str) -> str:
     return f"{value:.4g}"
 
 
+def _field_text(item: UncertainInput) -> str:
+    if not item.aliases:
+        return item.field
+    return f"{item.field} (one entry, also at {', '.join('.'.join(map(str, a)) for a in item.aliases)})"
+
+
 def _range_text(item: UncertainInput, units: str) -> str:
     low, high = item.distribution.bounds()
     shape = item.distribution.name
@@ -209,8 +215,8 @@ def section_uncertainty(review: Any, summary: UncertaintySummary, units: str,
     inputs = run.inputs
     tables.append(Table("Uncertain inputs and their ranges",
                         ("File", "Field", "Value", "Range", "Source of the range"),
-                        tuple((i.document, i.field, _value_text(i, i.nominal, units), _range_text(i, units),
-                               i.source) for i in inputs.inputs)))
+                        tuple((i.document, _field_text(i), _value_text(i, i.nominal, units),
+                               _range_text(i, units), i.source) for i in inputs.inputs)))
     held = Counter(h["kind"].replace("_", " ") for h in inputs.held)
     paras = [
         f"{run.design.n:,} draws (Latin hypercube, seed {run.design.seed}) of {len(run.design.columns)} uncertain "
@@ -244,7 +250,8 @@ def uncertainty_data(summary: UncertaintySummary) -> dict[str, Any]:
         "interval_percent": list(INTERVAL), "executor": run.executor, "resumed_draws": run.resumed,
         "inputs": [{"document": i.document, "field": i.field, "kind": i.kind, "value_si": i.nominal,
                     "distribution": i.distribution.name, "parameters_si": list(i.distribution.params),
-                    "source": i.source, "default": i.default} for i in run.inputs.inputs],
+                    "source": i.source, "default": i.default,
+                    "aliases": [".".join(map(str, a)) for a in i.aliases]} for i in run.inputs.inputs],
         "held_estimates": list(run.inputs.held),
         "columns": [c.label for c in run.design.columns],
         "input_draws": [list(map(float, row)) for row in run.design.values],

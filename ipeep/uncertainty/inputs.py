@@ -170,6 +170,9 @@ class UncertainInput:
         Where the range comes from (the file's own words, or the default applied).
     default : bool
         The range is a default (an estimate without a stated range), listed in the report as such.
+    aliases : tuple of tuple
+        Other paths of the same entry in the document (a YAML block written once and referred to by an alias,
+        such as one suspension for several vehicle types): one draw sets them all.
     """
 
     document: str
@@ -179,6 +182,7 @@ class UncertainInput:
     distribution: Distribution
     source: str
     default: bool
+    aliases: tuple[tuple[str | int, ...], ...] = ()
 
     @property
     def shared(self) -> bool:
@@ -191,7 +195,8 @@ class UncertainInput:
 
     @property
     def label(self) -> str:
-        return f"{self.document}: {self.field}"
+        shared = f" (one entry with {len(self.aliases)} more)" if self.aliases else ""
+        return f"{self.document}: {self.field}{shared}"
 
 
 def is_uncertain_quantity(value: Any) -> bool:

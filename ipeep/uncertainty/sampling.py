@@ -11,7 +11,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -48,7 +48,8 @@ class StudyInputs:
         """Hash of the documents and the distributions (a journal of other inputs is not mixed in)."""
         payload = {"documents": self.documents,
                    "inputs": [[i.document, list(i.path), i.kind, repr(i.nominal), i.distribution.name,
-                               [repr(p) for p in i.distribution.params]] for i in self.inputs]}
+                               [repr(p) for p in i.distribution.params], [list(a) for a in i.aliases]]
+                              for i in self.inputs]}
         return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()
 
 
@@ -81,10 +82,39 @@ def study_inputs(loaded: LoadedStudy) -> StudyInputs:
         raw = load_document(path)
         text = path.read_text(encoding="utf-8") if path.suffix.lower() in (".yaml", ".yml") else None
         found, kept = uncertain_inputs(name, raw, obj, text, defaults=defaults, file=str(path))
-        inputs += found
-        held += kept
         documents[name] = nominal_document(raw)
+        inputs += merge_aliases(found, documents[name])
+        held += kept
     return StudyInputs(tuple(inputs), tuple(held), documents)
+
+
+def merge_aliases(found: list[UncertainInput], document: dict) -> list[UncertainInput]:
+    """One input for each entry of a document: inputs whose paths reach the same field of one shared block
+    (a YAML anchor and its aliases read as one object) become the first of them, with the others as its
+    aliases. Writing the drawn value at any of the paths sets it at all of them, so separate draws of the
+    aliases would leave all but the last without effect.
+
+    Parameters
+    ----------
+    found : list of UncertainInput
+        The inputs of one document, in file order.
+    document : dict
+        The nominal document (:func:`ipeep.uncertainty.inputs.nominal_document`), aliases shared as read.
+    """
+    def owner(path: tuple) -> tuple:
+        target: Any = document
+        for part in path[:-1]:
+            try:
+                target = target[part]
+            except (KeyError, IndexError, TypeError):
+                return ("path", path)  # a default on a block the file leaves out: its own entry
+        return ("block", id(target), path[-1])
+
+    groups: dict[tuple, list[UncertainInput]] = {}
+    for item in found:
+        groups.setdefault(owner(item.path), []).append(item)
+    return [replace(first, aliases=tuple(i.path for i in rest)) if rest else first
+            for first, *rest in groups.values()]
 
 
 @dataclass(frozen=True)

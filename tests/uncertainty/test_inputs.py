@@ -112,3 +112,28 @@ def test_bundled_trainset_estimates_get_defaults_by_kind():
     assert "vehicle_types.power_car.length" not in by_field  # lengths are held at their value
     assert any(h["field"] == "vehicle_types.power_car.truck_centres" for h in held)
     assert "vehicle_types.power_car.clearance.width" not in by_field  # [W], not an estimate
+
+
+def test_an_entry_shared_through_a_yaml_alias_is_one_input():
+    from ipeep.uncertainty.sampling import Column, Design, StudyInputs, drawn_documents, merge_aliases
+
+    path = bundled_files()["trainsets/tgv-pse.yaml"]
+    raw = yaml.safe_load(path.read_text())
+    found, _ = uncertain_inputs("TGV-PSE", raw, load(path), path.read_text())
+    document = nominal_document(raw)
+    merged = merge_aliases(found, document)
+    # the four trailer types and the bar car refer to one suspension block (&tgv_trailer_suspension)
+    trailers = ("bar_trailer", "end_trailer_first", "end_trailer_second", "trailer_first", "trailer_second")
+    damping = [i for i in merged if i.path[2:] == ("suspension", "secondary", "vertical_damping")]
+    assert sorted(i.path[1] for i in damping) == sorted(("power_car", trailers[0]))
+    shared = next(i for i in damping if i.aliases)
+    assert sorted((shared.path, *shared.aliases)) == [("vehicle_types", t, *shared.path[2:]) for t in trailers]
+    assert len(merged) + sum(len(i.aliases) for i in merged) == len(found)
+    assert merge_aliases(merged, document) == merged
+    # one draw of the entry sets it at every path
+    inputs = StudyInputs(tuple(merged), (), {"TGV-PSE": document})
+    design = Design((Column(shared, ("TGV-PSE",)),), np.array([[0.9]]), np.array([[1.1 * shared.nominal]]), 0, True)
+    drawn = drawn_documents(inputs, design, (1.1 * shared.nominal,), "TGV-PSE")["TGV-PSE"]["vehicle_types"]
+    values = {drawn[t]["suspension"]["secondary"]["vertical_damping"] for t in trailers}
+    assert len(values) == 1 and drawn["power_car"]["suspension"]["secondary"]["vertical_damping"] == (
+        document["vehicle_types"]["power_car"]["suspension"]["secondary"]["vertical_damping"])
