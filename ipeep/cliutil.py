@@ -101,19 +101,32 @@ UnitsOption = Annotated[Units, typer.Option("--units", help="units of printed ou
 
 
 def output_file_callback(value: Path | None) -> Path | None:
-    """Check an output file option when the command line is read, before any model runs."""
+    """Check an output file option when the command line is read, before any model runs: it must be writable and
+    either new or a file ipeep wrote (:func:`ipeep.io.output.claim_output_file`)."""
     if value is not None:
-        from ipeep.io.output import check_output_file
+        from ipeep.io.output import claim_output_file
 
         try:
-            check_output_file(value)
+            claim_output_file(value)
         except OutputError as exc:
             raise typer.BadParameter(str(exc.problems[0])) from None
     return value
 
 
-JsonOption = Annotated[Path | None, typer.Option("--json", help="write machine-readable SI results to PATH",
-                                                 callback=output_file_callback)]
+def output_file_option(flag: str, help: str) -> Any:
+    """The type of an output file option ``flag``, checked by :func:`output_file_callback`.
+
+    Parameters
+    ----------
+    flag : str
+        The option, e.g. ``"--csv"``.
+    help : str
+        Its help text.
+    """
+    return Annotated[Path | None, typer.Option(flag, help=help, callback=output_file_callback)]
+
+
+JsonOption = output_file_option("--json", "write machine-readable SI results to PATH")
 
 
 def report_input_error(exc: InputError) -> None:

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as
+from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_file_option
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
@@ -156,13 +156,13 @@ def _hms(seconds: float) -> str:
 def cli(
     files: Annotated[list[Path], typer.Argument(help="trainset files or bundled names, then the corridor")],
     json_path: JsonOption = None,
-    csv_path: Annotated[Path | None, typer.Option("--csv", help="write every train's trajectory (SI columns, "
-                                                                "a 'train' column) to PATH")] = None,
+    csv_path: output_file_option("--csv", "write every train's trajectory (SI columns, a 'train' column) to PATH")
+    = None,
     every: Annotated[str | None, typer.Option("--every", help="with --csv/--xlsx: rows every N s or N m, e.g. "
                                                               "'1 s' or '100 m' (default the integrator's nodes)")]
     = None,
-    xlsx_path: Annotated[Path | None, typer.Option("--xlsx", help="write an Excel workbook: the table and one "
-                                                                  "sheet per train's trajectory")] = None,
+    xlsx_path: output_file_option("--xlsx", "write an Excel workbook: the table and one sheet per train's "
+                                            "trajectory") = None,
     plot_dir: Annotated[Path | None, typer.Option("--plot", help="write overlaid plots (PNG) into DIR")] = None,
     step: Annotated[float, typer.Option("--step", help="nominal time step [s] at the speed limit")] = DEFAULT_STEP_S,
     units: UnitsOption = Units.us,

@@ -62,3 +62,19 @@ def trainset_doc() -> dict:
 @pytest.fixture
 def corridor_doc() -> dict:
     return copy.deepcopy(CORRIDOR)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _state_folder(tmp_path_factory):
+    """ipeep's record of the files it wrote (:func:`ipeep.io.output.written_record`) in a folder of the test
+    session, not the user's; subprocesses inherit it."""
+    import os
+
+    folder = tmp_path_factory.mktemp("ipeep-state")
+    old = os.environ.get("IPEEP_STATE_DIR")
+    os.environ["IPEEP_STATE_DIR"] = str(folder)
+    yield folder
+    if old is None:
+        os.environ.pop("IPEEP_STATE_DIR", None)
+    else:
+        os.environ["IPEEP_STATE_DIR"] = old

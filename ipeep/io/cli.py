@@ -11,7 +11,7 @@ import typer
 from ipeep.cliutil import JsonOption, UnitsOption, command, console
 from ipeep.errors import InputError
 from ipeep.io.importing import Imported
-from ipeep.io.output import write_json_atomic, write_text_atomic
+from ipeep.io.output import claim_output_file, write_json_atomic, write_text_atomic
 from ipeep.units import display
 
 
@@ -63,6 +63,8 @@ def import_command(
     if len(set(targets)) < len(targets):
         raise InputError("two input files would be written to the same output file (same name before the "
                          "first '.')", field="--output")
+    for target in targets:
+        claim_output_file(target)
     results = [import_one(fmt, path, start=start, end=end, window=window, clipped=clipped) for path in files]
     written = []
     for path, target, result in zip(files, targets, results, strict=True):

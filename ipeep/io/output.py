@@ -8,6 +8,11 @@ folders (``renameat2(RENAME_EXCHANGE)`` on Linux), so that at every instant the 
 folder. A folder holding anything else is refused unless the caller forces it; forced, ipeep adds its files
 beside the others, never overwrites a file it did not write and deletes nothing it did not write. Folders left
 beside the target by a killed run are recognised by name and marker and restored or removed on the next run.
+
+Output files named on the command line (``--json``, ``--csv``, ``--xlsx``, ``import -o``) follow the same rule
+through a record of what ipeep wrote: :func:`claim_output_file` refuses an existing file unless the record holds
+its exact content (its SHA-256) at that path, so ipeep replaces its own results but never a file it did not
+write, or one edited since. The record, :func:`written_record`, lives in the user's state folder.
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ from __future__ import annotations
 import csv
 import ctypes
 import errno
+import hashlib
 import io
 import json
 import math
@@ -33,6 +39,87 @@ MARKER = ".ipeep-output.json"
 STAGING_TAG = ".ipeep-staging-"
 OLD_SUFFIX = ".old"
 MAX_LISTED = 5
+
+
+MAX_RECORDED = 10_000
+"""Files the record of written files remembers; the oldest are forgotten first (ipeep then refuses to replace
+them, the safe side)."""
+MAX_HASHED_BYTES = 1 << 30
+"""An existing output file larger than this is refused without being read."""
+_CLAIMED: set[str] = set()
+
+
+def written_record() -> Path:
+    """The record of the output files ipeep wrote: ``$IPEEP_STATE_DIR/written-files.json``, by default under
+    ``$XDG_STATE_HOME/ipeep`` (``~/.local/state/ipeep``)."""
+    base = os.environ.get("IPEEP_STATE_DIR") or str(
+        Path(os.environ.get("XDG_STATE_HOME") or Path.home() / ".local" / "state") / "ipeep")
+    return Path(base) / "written-files.json"
+
+
+def _read_record() -> dict[str, str]:
+    path = written_record()
+    try:
+        if path.stat().st_size > 100 * MAX_RECORDED * 4:
+            return {}
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(data, dict):
+        return {}
+    return {k: v for k, v in data.items() if isinstance(k, str) and isinstance(v, str)}
+
+
+def _digest(path: Path) -> str | None:
+    """SHA-256 of a regular file, None if it is larger than :data:`MAX_HASHED_BYTES` or cannot be read."""
+    digest = hashlib.sha256()
+    try:
+        with open(path, "rb") as fh:
+            for _ in range(MAX_HASHED_BYTES // (1 << 20) + 1):
+                block = fh.read(1 << 20)
+                if not block:
+                    return digest.hexdigest()
+                digest.update(block)
+    except OSError:
+        return None
+    return None
+
+
+def claim_output_file(path: str | Path) -> Path:
+    """Check an output file named by the user (:func:`check_output_file`) and refuse it if it exists and ipeep did
+    not write it; what ipeep then writes there is recorded, so that the next run may replace it.
+
+    Parameters
+    ----------
+    path : str or Path
+        The output file.
+
+    Raises
+    ------
+    OutputError
+        The path cannot be written, or it holds a file ipeep did not write (or that was changed since).
+    """
+    path = check_output_file(path)
+    key = str(path.absolute())
+    if path.exists():
+        if _read_record().get(key) != _digest(path):
+            raise OutputError("exists and was not written by ipeep (or was changed since ipeep wrote it); ipeep "
+                              "does not overwrite it: remove it, or name a new file", file=str(path))
+    _CLAIMED.add(key)
+    return path
+
+
+def _record(path: Path, data: bytes) -> None:
+    """Remember that ipeep wrote ``data`` to a claimed ``path``; a record that cannot be written is skipped (the
+    file is then refused next time, never lost)."""
+    record = _read_record()
+    record.pop(str(path), None)
+    record[str(path)] = hashlib.sha256(data).hexdigest()
+    kept = dict(list(record.items())[-MAX_RECORDED:])
+    try:
+        write_bytes_atomic(written_record(), json.dumps(kept, indent=0).encode("utf-8"))
+    except OutputError:
+        pass
 
 
 def _write_error(path: Path | str, exc: OSError) -> OutputError:
@@ -68,6 +155,8 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    if str(path.absolute()) in _CLAIMED:
+        _record(path.absolute(), data)
     return path
 
 

@@ -9,7 +9,7 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as
+from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_file_option
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
 from ipeep.units import display, display_intensity, parse_quantity
@@ -24,7 +24,7 @@ def run(
     train: Annotated[Path, typer.Argument(help="trainset file (YAML/JSON/TOML) or bundled trainset name")],
     route: Annotated[Path, typer.Argument(help="corridor file or bundled corridor name")],
     json_path: JsonOption = None,
-    csv_path: Annotated[Path | None, typer.Option("--csv", help="write the trajectory (SI columns) to PATH")] = None,
+    csv_path: output_file_option("--csv", "write the trajectory (SI columns) to PATH") = None,
     every: Annotated[str | None, typer.Option("--every", help="with --csv: rows every N s or N m, e.g. '1 s' or "
                                                               "'100 m' (default the integrator's nodes)")] = None,
     plot_dir: Annotated[Path | None, typer.Option("--plot", help="write speed, power, capability and energy "

@@ -196,3 +196,52 @@ def test_non_finite_numbers_are_refused_by_name(tmp_path, bad):
     with pytest.raises(NonFiniteError, match="row 2"):
         write_csv_atomic(tmp_path / "r.csv", ["a"], [[1.0], [bad]])
     assert list(tmp_path.iterdir()) == []
+
+
+def _run_json(path, *extra):
+    from typer.testing import CliRunner
+
+    from ipeep.cli import app
+
+    return CliRunner().invoke(app, ["curve-speeds", "metroliner", "nec-washington-new-york", "--json", str(path),
+                                    *extra])
+
+
+def test_an_output_file_ipeep_did_not_write_is_never_replaced(tmp_path):
+    """--json onto a user's file: exit 2 before any model runs, naming the file; every byte stays."""
+    mine = tmp_path / "notes.json"
+    mine.write_bytes(b'{"my": "notes"}\n')
+    result = _run_json(mine)
+    assert result.exit_code == 2
+    assert "was not written by ipeep" in result.output and "notes.json" in result.output
+    assert mine.read_bytes() == b'{"my": "notes"}\n'
+
+
+def test_ipeep_replaces_its_own_output_file_but_not_once_it_was_edited(tmp_path):
+    out, table = tmp_path / "speeds.json", tmp_path / "speeds.csv"
+    assert _run_json(out, "--csv", str(table)).exit_code == 0
+    first = json.loads(out.read_text())
+    assert _run_json(out, "--csv", str(table)).exit_code == 0  # its own results: replaced
+    assert json.loads(out.read_text()) == first
+    with out.open("a") as fh:
+        fh.write(" ")  # edited by the user since
+    edited = out.read_bytes()
+    result = _run_json(out)
+    assert result.exit_code == 2 and "changed since" in result.output
+    assert out.read_bytes() == edited
+
+
+def test_the_record_of_written_files_is_bounded_and_keeps_the_newest(tmp_path, monkeypatch):
+    monkeypatch.setenv("IPEEP_STATE_DIR", str(tmp_path / "state"))
+    monkeypatch.setattr(output, "MAX_RECORDED", 3)
+    monkeypatch.setattr(output, "_CLAIMED", set())
+    paths = [tmp_path / f"out{i}.json" for i in range(5)]
+    for path in paths:
+        output.claim_output_file(path)
+        output.write_json_atomic(path, {"i": path.name})
+    record = json.loads(output.written_record().read_text())
+    assert list(record) == [str(p) for p in paths[-3:]]
+    monkeypatch.setattr(output, "_CLAIMED", set())
+    output.claim_output_file(paths[-1])  # remembered: may be replaced
+    with pytest.raises(OutputError, match="was not written by ipeep"):
+        output.claim_output_file(paths[0])  # forgotten: refused, never lost
