@@ -31,7 +31,7 @@ COMMAND_MODULES = {
     "cost": "ipeep.economics.cli",
     "check": "ipeep.criteria.cli",
     "sweep": "ipeep.sweep.cli",
-    "import": "ipeep.io.cli",
+    "import": "ipeep.imports",
     "compare": "ipeep.comparison",
 }
 """Each model command and the module whose ``register(app)`` adds it, in the order of the report. A command line

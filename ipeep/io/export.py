@@ -12,17 +12,13 @@ import math
 import re
 from collections.abc import Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import pandas as pd
 
 from ipeep.errors import InputError
 from ipeep.io.output import write_bytes_atomic, write_text_atomic
 from ipeep.units import parse_quantity
-
-if TYPE_CHECKING:
-    from ipeep.report.document import ReportDocument
-    from ipeep.tpc.run import Run
 
 SHEET_NAME_MAX = 31
 """Excel's limit on a sheet name's length."""
@@ -71,12 +67,12 @@ def frame_csv(df: pd.DataFrame, *, index: bool = False) -> str:
     return clean.to_csv(index=index, lineterminator="\n")
 
 
-def write_run_csv(run: Run, path: str | Path, every: str | None = None) -> Path:
+def write_run_csv(run: Any, path: str | Path, every: str | None = None) -> Path:
     """The trajectory of a run as CSV (SI columns), at its nodes or every ``every`` (see :func:`parse_step`).
 
     Parameters
     ----------
-    run : Run
+    run : ipeep.tpc.run.Run
         The run.
     path : str or Path
         The CSV file.
@@ -157,13 +153,13 @@ def _table_frame(table: Any) -> pd.DataFrame:
     return pd.DataFrame([list(r) for r in table.rows], columns=header)
 
 
-def review_sheets(doc: ReportDocument) -> tuple[dict[str, list[pd.DataFrame]], dict[str, list[str]]]:
+def review_sheets(doc: Any) -> tuple[dict[str, list[pd.DataFrame]], dict[str, list[str]]]:
     """The sheets of a review workbook: the summary matrix (text, verdict, value and unit), one sheet per
     section of the report with its tables, then the assumptions and the provenance of the inputs.
 
     Parameters
     ----------
-    doc : ReportDocument
+    doc : ipeep.report.document.ReportDocument
         The report's content (:func:`ipeep.review.build.build_document`).
 
     Returns
@@ -185,12 +181,12 @@ def review_sheets(doc: ReportDocument) -> tuple[dict[str, list[pd.DataFrame]], d
     return sheets, titles
 
 
-def review_workbook_bytes(doc: ReportDocument) -> bytes:
+def review_workbook_bytes(doc: Any) -> bytes:
     """An Excel workbook of a review, one sheet per section (see :func:`review_sheets`).
 
     Parameters
     ----------
-    doc : ReportDocument
+    doc : ipeep.report.document.ReportDocument
         The report's content.
     """
     sheets, titles = review_sheets(doc)

@@ -16,6 +16,8 @@ from ipeep.units import display
 
 
 class Format(StrEnum):
+    """The third-party formats ``ipeep import`` reads."""
+
     ttobench = "ttobench"
     railtoolkit = "railtoolkit"
     osm = "osm"
