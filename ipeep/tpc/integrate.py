@@ -51,11 +51,6 @@ def _params(cap: Capability) -> tuple[float, int, float, float, float, float]:
             1.0 / cap.effective_mass_kg)
 
 
-def _inputs(compiled: bool, *arrays: np.ndarray) -> list:
-    """Arrays for the kernels: as they are when compiled, as lists (fast scalar access) in the interpreter."""
-    return list(arrays) if compiled else [x.tolist() for x in arrays]
-
-
 def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: Capability,
              coast_ratio: float = 0.0, stations: Sequence[tuple[str, float]] = ()
              ) -> tuple[np.ndarray, list[tuple[int, float, float]]]:
@@ -114,13 +109,9 @@ def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: 
     n = len(nodes)
     k = jit.kernels(n)
     inv, last, a, b, c, inv_m = _params(cap)
-    s, caps, g, brake = _inputs(k.compiled, np.ascontiguousarray(nodes, dtype=float),
-                                np.ascontiguousarray(node_caps, dtype=float), np.ascontiguousarray(forces, dtype=float),
-                                cap.brake)
-    if k.compiled:
-        env, start_i, start_x, start_v = np.zeros(n), np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n)
-    else:
-        env, start_i, start_x, start_v = [0.0] * n, [0] * n, [0.0] * n, [0.0] * n
+    s, caps, g, brake = jit.inputs(k, nodes, node_caps, forces, cap.brake)
+    env, start_x, start_v = jit.outputs(k, n, 3)
+    (start_i,) = jit.outputs(k, n, 1, integer=True)
     fb_min = float(np.min(cap.brake)) + a
     count = k.envelope_kernel(s, caps, g, brake, inv, last, a, b, c, inv_m, cap.service_deceleration_m_per_s2,
                               fb_min, float(coast_ratio), env, start_i, start_x, start_v)
@@ -218,13 +209,9 @@ def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capabil
     n = len(nodes)
     k = jit.kernels(n)
     inv, last, a, b, c, inv_m = _params(cap)
-    s, e, g, tractive = _inputs(k.compiled, np.ascontiguousarray(nodes, dtype=float), np.asarray(env, dtype=float),
-                                np.ascontiguousarray(forces, dtype=float), cap.tractive)
-    size = 2 * n - 1
-    if k.compiled:
-        out_s, out_v, out_src = np.empty(size), np.empty(size), np.empty(size, dtype=np.int64)
-    else:
-        out_s, out_v, out_src = [0.0] * size, [0.0] * size, [0] * size
+    s, e, g, tractive = jit.inputs(k, nodes, env, forces, cap.tractive)
+    out_s, out_v = jit.outputs(k, 2 * n - 1, 2)
+    (out_src,) = jit.outputs(k, 2 * n - 1, 1, integer=True)
     count = k.forward_kernel(s, e, g, tractive, inv, last, a, b, c, inv_m, cap.max_acceleration_m_per_s2,
                              out_s, out_v, out_src)
     if count < 0:

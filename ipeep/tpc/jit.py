@@ -35,7 +35,9 @@ from ipeep.tpc import kernels as _pure
 AUTO_THRESHOLD_NODES = 150_000
 """Nodes integrated in pure Python (about 0.4 s of work) after which ``auto`` loads the compiled kernels."""
 
-KERNELS = ("envelope_kernel", "forward_kernel")
+HELPERS = ("table_at", "flush")
+
+KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel")
 
 PURE = SimpleNamespace(**{name: getattr(_pure, name) for name in KERNELS}, compiled=False)
 
@@ -65,12 +67,59 @@ def _compile() -> None:
         import numba
         from numba.extending import register_jitable
 
-        register_jitable(_pure.table_at)  # callable from the compiled kernels, unchanged for Python callers
+        for helper in HELPERS:  # callable from the compiled kernels, unchanged for Python callers
+            register_jitable(getattr(_pure, helper))
         compiled = {name: numba.njit(cache=True, nogil=True)(getattr(_pure, name)) for name in KERNELS}
         _warm(compiled)
         _state["compiled"] = SimpleNamespace(**compiled, compiled=True)
     except Exception as exc:  # numba missing, too old for this Python, or a compiler error: stay pure
         _state["error"] = f"{type(exc).__name__}: {exc}"
+
+
+def inputs(k: SimpleNamespace, *arrays: Any) -> list:
+    """Arrays for the kernels ``k``: float arrays as they are when compiled, lists (fast scalar access) when pure.
+
+    Parameters
+    ----------
+    k : types.SimpleNamespace
+        The kernels of :func:`kernels`.
+    *arrays : array_like
+        Inputs of the kernel, converted to contiguous float64 arrays.
+
+    Returns
+    -------
+    list
+        One array (compiled) or list (pure) per input.
+    """
+    import numpy as np
+
+    if k.compiled:
+        return [np.ascontiguousarray(x, dtype=np.float64) for x in arrays]
+    return [np.asarray(x, dtype=np.float64).tolist() for x in arrays]
+
+
+def outputs(k: SimpleNamespace, size: int, count: int, integer: bool = False) -> list:
+    """``count`` output buffers of ``size`` entries for the kernels ``k`` (float64 or int64 arrays, or lists).
+
+    Parameters
+    ----------
+    k : types.SimpleNamespace
+        The kernels of :func:`kernels`.
+    size, count : int
+        Length and number of the buffers.
+    integer : bool
+        Integer (int64) buffers instead of float64 ones.
+
+    Returns
+    -------
+    list
+        Zero-filled numpy arrays (compiled) or lists (pure).
+    """
+    import numpy as np
+
+    if k.compiled:
+        return [np.zeros(size, dtype=np.int64 if integer else np.float64) for _ in range(count)]
+    return [[0 if integer else 0.0] * size for _ in range(count)]
 
 
 def _warm(compiled: dict[str, Any]) -> None:
@@ -85,6 +134,14 @@ def _warm(compiled: dict[str, Any]) -> None:
                                 1.0, 1e5, 0.0, env, idx, np.zeros(2), np.zeros(2))
     compiled["forward_kernel"](s, np.array([0.0, 1.0]), np.zeros(2), table, 20.0, 1, 100.0, 1.0, 1.0, 1e-5, 1.0,
                                np.zeros(3), np.zeros(3), np.zeros(3, dtype=np.int64))
+    v = np.array([0.0, 10.0])
+    one = np.ones(1)
+    compiled["steps_kernel"](s, v, np.zeros(2), np.zeros(2), table, table, table, 20.0, 1, 100.0, 1.0, 1.0, 1e5,
+                             False, 0.01, *[np.zeros(1) for _ in range(8)], np.zeros(5), np.zeros(5),
+                             np.zeros(2, dtype=np.int64))
+    compiled["flows_kernel"](one, np.zeros(1), np.zeros(1), one, one, one, one, one, 0.0, True, False, False,
+                             1.0, 1.0, 1.0, 1.0, 0.0, np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1),
+                             np.zeros(14), np.zeros(14))
 
 
 def compile_now() -> bool:
@@ -119,7 +176,7 @@ def kernels(nodes: int) -> SimpleNamespace:
     Returns
     -------
     types.SimpleNamespace
-        ``envelope_kernel``, ``forward_kernel`` and ``compiled`` (bool).
+        The kernels named in :data:`KERNELS` and ``compiled`` (bool).
     """
     policy = mode()
     compiled = _state["compiled"]

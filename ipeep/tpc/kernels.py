@@ -201,3 +201,249 @@ def forward_kernel(s, env, g, tractive, inv, last, a, b, c, inv_m, amax,
         out_src[k] = i + 1
         k += 1
     return k
+
+
+BLOCK = 64
+"""Steps summed into a partial sum before it is added to the run's total (:func:`flush`)."""
+
+
+def flush(part, sums):
+    """Add the partial sums ``part`` to the totals ``sums`` and clear them.
+
+    Summing each block of :data:`BLOCK` steps apart and then the blocks keeps the round-off of a sum of ``n``
+    positive terms near :math:`(B + n / B)\\,\\epsilon` rather than the :math:`n \\epsilon` of one running sum (the
+    ledger's totals agree with numpy's pairwise sums to about 1e-15, and the ledger closes to round-off).
+
+    Parameters
+    ----------
+    part, sums : mutable sequences of float
+        Partial sums of the current block and the totals, of one length.
+    """
+    for j in range(len(part)):
+        sums[j] += part[j]
+        part[j] = 0.0
+
+
+STEP_DT, STEP_ROLLING, STEP_AERO, STEP_CURVE, STEP_TRACTION = range(5)
+"""Indices of the sums :func:`steps_kernel` accumulates: time [s], rolling, aerodynamic, curve and wheel traction
+work [J]."""
+STEP_SUMS = 5
+
+(FLOW_LINE_IN, FLOW_LINE_OUT, FLOW_PC_TRACTION, FLOW_MOTOR_TRACTION, FLOW_GEAR_TRACTION, FLOW_PC_BRAKING,
+ FLOW_MOTOR_BRAKING, FLOW_GEAR_BRAKING, FLOW_RESISTORS, FLOW_REFUSED, FLOW_FRICTION, FLOW_ELECTRIC, FLOW_CHARGE_LOSS,
+ FLOW_DELIVER_LOSS) = range(14)
+"""Indices of the sums :func:`flows_kernel` accumulates [J]: line energy drawn and returned, traction losses
+(power conditioner, motor, gear), braking losses (same), brake resistors, regeneration refused, friction brakes,
+electric brake at the wheel, storage losses charging and delivering."""
+FLOW_SUMS = 14
+
+
+def steps_kernel(s, v, grade_n, curve_n, tractive, brake, electric_table, inv, last, a, b, c, m_eff, proportional,
+                 tolerance, dt, vm, acceleration, effort, traction, electric, friction, frac, part, sums, bad):
+    """Per-step mechanics of the ledger (:func:`ipeep.tpc.ledger.ledger`): work, effort, brake split, effort fraction.
+
+    Each step between nodes ``i`` and ``i + 1`` has :math:`v^2` linear in distance, so with the resistances
+    averaged by the trapezoidal rule the work at the wheels and the control effort are
+
+    .. math:: W = \\tfrac12 m_e (v_1^2 - v_0^2) + (a + b \\bar v)\\Delta s + \\tfrac12 c (v_0^2 + v_1^2)\\Delta s
+              + \\bar F_{curve} \\Delta s + \\bar F_{grade} \\Delta s, \\qquad F_c = W / \\Delta s
+
+    with :math:`\\Delta t = 2 \\Delta s / (v_0 + v_1)`. Braking work :math:`\\max(-W, 0)` goes to the electric
+    brake up to its effort at the mean speed (or in proportion of electric to service effort), the rest to the
+    friction brake.
+
+    Parameters
+    ----------
+    s, v, grade_n, curve_n : sequence of float
+        Node positions [m], speeds [m/s], grade and curve resistance [N] (``n + 1`` nodes).
+    tractive, brake, electric_table : sequence of float
+        Tractive, service braking and electric braking effort tables [N] on the uniform speed grid.
+    inv, last : float, int
+        Inverse table step [s/m] and ``len(table) - 2`` (:func:`table_at`).
+    a, b, c : float
+        Davis coefficients [N], [N s/m], [kg/m].
+    m_eff : float
+        Effective mass [kg].
+    proportional : bool
+        Electric and friction brakes share braking in proportion (else the electric brake first).
+    tolerance : float
+        Relative margin by which an effort may exceed the tables before a step is refused [-].
+    dt, vm, acceleration, effort, traction, electric, friction, frac : mutable sequences of float
+        Output per step: time [s], mean speed [m/s], acceleration [m/s^2], control effort [N], traction work
+        [J], electric and friction braking work [J], effort as a fraction of the available one [-].
+    part, sums : mutable sequences of float
+        Zeros on entry (length :data:`STEP_SUMS`); on return ``sums`` holds the sums indexed by ``STEP_*``
+        (:func:`flush`).
+    bad : mutable sequence of int
+        Output: first step needing more tractive effort, and first step needing more braking effort, than the
+        tables give (-1 for none).
+
+    Returns
+    -------
+    int
+        The number of steps.
+    """
+    n = len(s) - 1
+    bad[0] = -1
+    bad[1] = -1
+    for i in range(n):
+        ds = s[i + 1] - s[i]
+        v0 = v[i]
+        v1 = v[i + 1]
+        mean = 0.5 * (v0 + v1)
+        step_t = 2.0 * ds / max(v0 + v1, 1e-300)
+        rolling = (a + b * mean) * ds
+        aero = c * 0.5 * (v0 * v0 + v1 * v1) * ds
+        curve = 0.5 * (curve_n[i] + curve_n[i + 1]) * ds
+        grade = 0.5 * (grade_n[i] + grade_n[i + 1]) * ds
+        work = 0.5 * m_eff * (v1 * v1 - v0 * v0) + rolling + aero + curve + grade
+        f = work / ds
+        x0 = v0 * inv
+        x1 = v1 * inv
+        xm = mean * inv
+        if bad[0] < 0 and f > max(table_at(tractive, x0, last), table_at(tractive, x1, last)) * (1.0 + tolerance) + 1.0:
+            bad[0] = i
+        if bad[1] < 0 and -f > max(table_at(brake, x0, last), table_at(brake, x1, last)) * (1.0 + tolerance) + 1.0:
+            bad[1] = i
+        pull = max(work, 0.0)
+        braking = max(-work, 0.0)
+        available = table_at(electric_table, xm, last) * ds
+        if proportional:
+            service = table_at(brake, xm, last)
+            share = available / (service * ds) if service > 0.0 else 0.0
+            e = braking * min(max(share, 0.0), 1.0)
+        else:
+            e = min(braking, available)
+        if work > 0.0:
+            full = table_at(tractive, xm, last)
+            frac[i] = f / full if full > 0.0 else 0.0
+        else:
+            frac[i] = e / available if available > 0.0 else 0.0
+        dt[i] = step_t
+        vm[i] = mean
+        acceleration[i] = (v1 * v1 - v0 * v0) / (2.0 * ds)
+        effort[i] = f
+        traction[i] = pull
+        electric[i] = e
+        friction[i] = braking - e
+        part[STEP_DT] += step_t
+        part[STEP_ROLLING] += rolling
+        part[STEP_AERO] += aero
+        part[STEP_CURVE] += curve
+        part[STEP_TRACTION] += pull
+        if i % BLOCK == BLOCK - 1:
+            flush(part, sums)
+    flush(part, sums)
+    return n
+
+
+def flows_kernel(traction, electric, friction, dt, eta_g, eta_m, eta_p, receptivity, aux_w, regenerative,
+                 resistors_fitted, storage, capacity, limit_w, eta_c, eta_d, stored, line, propulsion, drive,
+                 motor_in, part, sums):
+    """Energy flows of each step from the wheels to the line (:func:`ipeep.tpc.ledger.ledger`, same notation).
+
+    Traction work passes the gear, motors and power conditioner, :math:`E_{pc,in} = (W_t / (\\eta_g \\eta_m)
+    - E_{deliver}) / \\eta_p`; electric braking work comes back, :math:`E_{pc,out} = (W_e \\eta_g \\eta_m - E_{charge}
+    - E_{res}) \\eta_p`, and the line gives :math:`E_{line} = E_{pc,in} + P_{aux} \\Delta t - E_{pc,out}`. On-board
+    storage charges from braking and delivers in traction within its power limit and capacity; on a regenerative
+    train the supply refuses :math:`(1 - r)` of the surplus after the auxiliaries, which goes to the resistors
+    (:math:`E_{res} = E_{ref} / \\eta_p`) or back to the friction brake (:math:`E_{ref} / (\\eta_g \\eta_m
+    \\eta_p)` at the wheel).
+
+    Parameters
+    ----------
+    traction : sequence of float
+        Traction work per step [J].
+    electric, friction : mutable sequences of float
+        Electric and friction braking work per step [J]; updated where refused regeneration moves to the friction
+        brake.
+    dt : sequence of float
+        Step times [s].
+    eta_g, eta_m, eta_p : sequence of float
+        Gear, motor and power-conditioner efficiency of each step [-].
+    receptivity : sequence of float
+        Fraction of the regenerated surplus the supply accepts on each step [-].
+    aux_w : float
+        Auxiliary power [W].
+    regenerative, resistors_fitted, storage : bool
+        Regenerative electric brake; brake resistors fitted; on-board storage fitted.
+    capacity, limit_w, eta_c, eta_d, stored : float
+        Storage capacity [J], power limit [W], charge and discharge efficiency [-], energy stored at the start [J].
+    line, propulsion, drive, motor_in : mutable sequences of float
+        Output per step: line energy [J] (negative returned), energy through the power conditioner [J],
+        traction energy at the dc link from the line [J] (after storage) and motor input [J].
+    part, sums : mutable sequences of float
+        Zeros on entry (length :data:`FLOW_SUMS`); on return ``sums`` holds the sums indexed by ``FLOW_*``
+        (:func:`flush`).
+
+    Returns
+    -------
+    float
+        The energy stored at the end [J] (``stored`` without storage).
+    """
+    n = len(dt)
+    e = stored
+    for i in range(n):
+        g = eta_g[i]
+        m = eta_m[i]
+        p = eta_p[i]
+        step = dt[i]
+        gear_in = traction[i] / g
+        into_motor = gear_in / m
+        charge = 0.0
+        deliver = 0.0
+        if storage:
+            limit = limit_w * step
+            spare = electric[i] * g * m
+            if spare > 0.0:
+                charge = min(spare, limit, max(capacity - e, 0.0) / eta_c)
+                e = min(e + charge * eta_c, capacity)
+            elif into_motor > 0.0:
+                deliver = min(into_motor, limit, e * eta_d)
+                e = max(e - deliver / eta_d, 0.0)
+        pc_in = (into_motor - deliver) / p
+        resistors = 0.0
+        refused = 0.0
+        eb = electric[i]
+        fb = friction[i]
+        if regenerative:
+            surplus = max((eb * g * m - charge) * p - aux_w * step - pc_in, 0.0)
+            refused = (1.0 - receptivity[i]) * surplus
+            if resistors_fitted:
+                resistors = refused / p
+            else:
+                cut = refused / (g * m * p)
+                eb = eb - cut
+                fb = fb + cut
+        gear_out = eb * g
+        motor_out = gear_out * m
+        if not regenerative:
+            resistors = motor_out - charge
+        pc_out = (motor_out - charge - resistors) * p
+        energy = pc_in + aux_w * step - pc_out
+        electric[i] = eb
+        friction[i] = fb
+        line[i] = energy
+        propulsion[i] = pc_in - pc_out
+        drive[i] = into_motor - deliver
+        motor_in[i] = into_motor
+        if energy > 0.0:
+            part[FLOW_LINE_IN] += energy
+        elif energy < 0.0:
+            part[FLOW_LINE_OUT] -= energy
+        part[FLOW_PC_TRACTION] += pc_in - (into_motor - deliver)
+        part[FLOW_MOTOR_TRACTION] += into_motor - gear_in
+        part[FLOW_GEAR_TRACTION] += gear_in - traction[i]
+        part[FLOW_PC_BRAKING] += motor_out - charge - resistors - pc_out
+        part[FLOW_MOTOR_BRAKING] += gear_out - motor_out
+        part[FLOW_GEAR_BRAKING] += eb - gear_out
+        part[FLOW_RESISTORS] += resistors
+        part[FLOW_REFUSED] += refused
+        part[FLOW_FRICTION] += fb
+        part[FLOW_ELECTRIC] += eb
+        part[FLOW_CHARGE_LOSS] += charge * (1.0 - eta_c)
+        part[FLOW_DELIVER_LOSS] += deliver * (1.0 / eta_d - 1.0)
+        if i % BLOCK == BLOCK - 1:
+            flush(part, sums)
+    flush(part, sums)
+    return e

@@ -54,12 +54,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ipeep.errors import InputError
-from ipeep.model.trainset import EnergyStorage, PropulsionType, Trainset
-from ipeep.tpc.capability import Capability, efficiency
+from ipeep.model.trainset import PropulsionType, Trainset
+from ipeep.tpc import jit, kernels
+from ipeep.tpc.capability import SPEED_TABLE_STEP_M_PER_S, Capability, efficiency
 from ipeep.tpc.profile import milepost, place
 from ipeep.tpc.supply import DEFAULT_POWER_FACTOR, Supply, complex_power
 from ipeep.units import G0_M_PER_S2, KWH_J, US_GALLON_M3
@@ -126,99 +128,57 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
         speed limit on a steep down grade), naming the place.
     """
     prop, brk = trainset.propulsion, trainset.braking
-    ds = np.diff(s)
-    v0, v1 = v[:-1], v[1:]
-    vm = 0.5 * (v0 + v1)
-    dt = 2.0 * ds / np.maximum(v0 + v1, 1e-300)
-    d = cap.davis
-    rolling = (d.a_n + d.b_n_s_per_m * vm) * ds
-    aero = d.c_kg_per_m * 0.5 * (v0 * v0 + v1 * v1) * ds
-    curve = 0.5 * (curve_n[:-1] + curve_n[1:]) * ds
-    grade = 0.5 * (grade_n[:-1] + grade_n[1:]) * ds
-    dke = 0.5 * cap.effective_mass_kg * (v1 * v1 - v0 * v0)
-    work = dke + rolling + aero + curve + grade
-    effort = work / ds
-    traction = np.maximum(work, 0.0)
-    braking = np.maximum(-work, 0.0)
+    n = len(s) - 1
+    k = jit.kernels(0)
+    dt, vm, acceleration, effort, traction, electric, friction, frac, step_sums, bad = _mechanics(
+        k, cap, s, v, grade_n, curve_n, brk.blending == "proportional")
+    for j, (table, message) in enumerate(((cap.tractive, "tractive effort cannot hold the speed limit"),
+                                          (cap.brake, "the service brakes cannot hold the speed limit on the down "
+                                                      "grade"))):
+        if bad[j] >= 0:
+            i = int(bad[j])
+            limit = max(cap.lookup(table, v[i]), cap.lookup(table, v[i + 1])) * (1 + CAPABILITY_TOLERANCE) + 1.0
+            raise CapabilityError(f"{message} between {place(s[i], stations)} and {milepost(s[i + 1])} "
+                                  f"(needs {(1 - 2 * j) * effort[i] / 1e3:.0f} kN, has {limit / 1e3:.0f} kN)",
+                                  float(s[i]))
 
-    f_t = np.maximum(cap.lookup(cap.tractive, v0), cap.lookup(cap.tractive, v1))
-    f_b = np.maximum(cap.lookup(cap.brake, v0), cap.lookup(cap.brake, v1))
-    _check(effort, f_t * (1 + CAPABILITY_TOLERANCE) + 1.0, s, "tractive effort cannot hold the speed limit",
-           stations)
-    _check(-effort, f_b * (1 + CAPABILITY_TOLERANCE) + 1.0, s,
-           "the service brakes cannot hold the speed limit on the down grade", stations)
+    etas = [efficiency(eta, vm, frac) for eta in (prop.gear_efficiency, prop.motor_efficiency,
+                                                  prop.power_conditioner_efficiency)]
+    store = prop.energy_storage
+    storage = (0.0, 1.0, 1.0, 1.0, 1.0) if store is None else (
+        store.initial_charge * store.capacity, store.capacity, store.max_power, store.charge_efficiency,
+        store.discharge_efficiency)
+    aux_w = float(cap.auxiliary_power_w)
+    line, propulsion, drive, motor_in, electric, friction, flow_sums, stored_end = _flows(
+        k, traction, electric, friction, dt, etas, np.ones(n) if supply is None else supply.receptivity, aux_w,
+        brk.electric_brake == "regenerative", bool(brk.brake_resistors), store is not None, storage)
+    power = _complex(trainset, cap, dt, line, propulsion, supply)
 
-    e_avail = cap.lookup(cap.electric_brake, vm) * ds
-    if brk.blending == "proportional":
-        share = np.divide(e_avail, cap.lookup(cap.brake, vm) * ds, out=np.zeros_like(ds),
-                          where=cap.lookup(cap.brake, vm) > 0)
-        electric = braking * np.clip(share, 0.0, 1.0)
-    else:
-        electric = np.minimum(braking, e_avail)
-    friction = braking - electric
-
-    frac_t = np.divide(effort, cap.lookup(cap.tractive, vm), out=np.zeros_like(ds),
-                       where=cap.lookup(cap.tractive, vm) > 0)
-    frac_b = np.divide(electric, e_avail, out=np.zeros_like(ds), where=e_avail > 0)
-    frac = np.where(work > 0, frac_t, frac_b)
-    eta_g = efficiency(prop.gear_efficiency, vm, frac)
-    eta_m = efficiency(prop.motor_efficiency, vm, frac)
-    eta_p = efficiency(prop.power_conditioner_efficiency, vm, frac)
-
-    gear_in = traction / eta_g
-    motor_in = gear_in / eta_m
-    charge = deliver = np.zeros_like(ds)
-    stored_reduction = storage_losses = 0.0
-    if prop.energy_storage is not None:
-        charge, deliver, stored_reduction, storage_losses = _storage(
-            prop.energy_storage, motor_in, electric * eta_g * eta_m, dt)
-    pc_in = (motor_in - deliver) / eta_p
-    aux_w = cap.auxiliary_power_w
-    regenerative = brk.electric_brake == "regenerative"
-    chain_b = eta_g * eta_m * eta_p
-    resistors = np.zeros_like(ds)
-    refused = np.zeros_like(ds)
-    if regenerative:
-        receptivity = np.ones_like(ds) if supply is None else supply.receptivity
-        surplus = np.maximum((electric * eta_g * eta_m - charge) * eta_p - aux_w * dt - pc_in, 0.0)
-        refused = (1.0 - receptivity) * surplus
-        if brk.brake_resistors:
-            resistors = refused / eta_p
-        else:
-            cut = refused / chain_b
-            electric = electric - cut
-            friction = friction + cut
-    gear_out_b = electric * eta_g
-    motor_out_b = gear_out_b * eta_m
-    if not regenerative:
-        resistors = motor_out_b - charge
-    pc_out_b = (motor_out_b - charge - resistors) * eta_p
-    line = pc_in + aux_w * dt - pc_out_b
-    power = _complex(trainset, cap, dt, line, pc_in - pc_out_b, supply)
-
+    st, fl = step_sums, flow_sums
     terms = {
-        "gross_input": float(line[line > 0].sum() + aux_w * dwell_s),
-        "regenerated": float(-line[line < 0].sum()),
-        "auxiliaries": float(aux_w * (dt.sum() + dwell_s)),
-        "power_conditioner_losses_traction": float((pc_in - (motor_in - deliver)).sum()),
-        "motor_losses_traction": float((motor_in - gear_in).sum()),
-        "gear_losses_traction": float((gear_in - traction).sum()),
-        "power_conditioner_losses_braking": float((motor_out_b - charge - resistors - pc_out_b).sum()),
-        "motor_losses_braking": float((gear_out_b - motor_out_b).sum()),
-        "gear_losses_braking": float((electric - gear_out_b).sum()),
-        "dynamic_brake_resistors": float(resistors.sum()),
-        "regeneration_refused": float(refused.sum()),
-        "friction_brakes": float(friction.sum()),
-        "storage_losses": storage_losses,
-        "storage_energy_reduction": stored_reduction,
-        "aerodynamic": float(aero.sum()),
-        "rolling": float(rolling.sum()),
-        "curvature": float(curve.sum()),
-        "potential_energy_reduction": float(pe_reduction_j),
-        "kinetic_energy_reduction": float(0.5 * cap.effective_mass_kg * (v[0] ** 2 - v[-1] ** 2)),
-        "wheel_traction": float(traction.sum()),
-        "electric_brake_wheel": float(electric.sum()),
+        "gross_input": fl[kernels.FLOW_LINE_IN] + aux_w * dwell_s,
+        "regenerated": fl[kernels.FLOW_LINE_OUT],
+        "auxiliaries": aux_w * (st[kernels.STEP_DT] + dwell_s),
+        "power_conditioner_losses_traction": fl[kernels.FLOW_PC_TRACTION],
+        "motor_losses_traction": fl[kernels.FLOW_MOTOR_TRACTION],
+        "gear_losses_traction": fl[kernels.FLOW_GEAR_TRACTION],
+        "power_conditioner_losses_braking": fl[kernels.FLOW_PC_BRAKING],
+        "motor_losses_braking": fl[kernels.FLOW_MOTOR_BRAKING],
+        "gear_losses_braking": fl[kernels.FLOW_GEAR_BRAKING],
+        "dynamic_brake_resistors": fl[kernels.FLOW_RESISTORS],
+        "regeneration_refused": fl[kernels.FLOW_REFUSED],
+        "friction_brakes": fl[kernels.FLOW_FRICTION],
+        "storage_losses": fl[kernels.FLOW_CHARGE_LOSS] + fl[kernels.FLOW_DELIVER_LOSS],
+        "storage_energy_reduction": storage[0] - stored_end,
+        "aerodynamic": st[kernels.STEP_AERO],
+        "rolling": st[kernels.STEP_ROLLING],
+        "curvature": st[kernels.STEP_CURVE],
+        "potential_energy_reduction": pe_reduction_j,
+        "kinetic_energy_reduction": 0.5 * cap.effective_mass_kg * (v[0] ** 2 - v[-1] ** 2),
+        "wheel_traction": st[kernels.STEP_TRACTION],
+        "electric_brake_wheel": fl[kernels.FLOW_ELECTRIC],
     }
+    terms = {key: float(val) for key, val in terms.items()}
     for part in ("power_conditioner_losses", "motor_losses", "gear_losses"):
         terms[part] = terms[f"{part}_traction"] + terms[f"{part}_braking"]
     terms["net_input"] = terms["gross_input"] - terms["regenerated"]
@@ -228,12 +188,138 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
                          + terms["kinetic_energy_reduction"] + terms["storage_energy_reduction"]
                          - sum(terms[k] for k in sinks))
     if prop.type is not PropulsionType.ELECTRIC:
-        engine_share = np.divide(motor_in - deliver, motor_in, out=np.ones_like(ds), where=motor_in > 0)
+        engine_share = np.divide(drive, motor_in, out=np.ones(n), where=motor_in > 0)
         gallons = _fuel_m3(trainset, line, dt, traction * engine_share, aux_w, dwell_s) / US_GALLON_M3
         terms["fuel_gallons"] = gallons
         terms["fuel_energy"] = gallons * US_GALLON_M3 * prop.fuel_energy_density
-    return Steps(dt=dt, acceleration=(v1 * v1 - v0 * v0) / (2.0 * ds), effort=effort, line_energy=line,
-                 wheel_traction=traction, electric_brake=electric, friction=friction, terms=terms, power=power)
+    return Steps(dt=dt, acceleration=acceleration, effort=effort, line_energy=line, wheel_traction=traction,
+                 electric_brake=electric, friction=friction, terms=terms, power=power)
+
+
+def _blocked_sums(rows: np.ndarray) -> np.ndarray:
+    """Sums of the rows of ``rows`` as the kernels form them: blocks of :data:`ipeep.tpc.kernels.BLOCK` in order,
+    then the blocks in order (:func:`ipeep.tpc.kernels.flush`), so that both give the same bits."""
+    count, n = rows.shape
+    blocks = -(-n // kernels.BLOCK)
+    padded = np.zeros((count, blocks * kernels.BLOCK))
+    padded[:, :n] = rows
+    return padded.reshape(count, blocks, kernels.BLOCK).cumsum(axis=2)[:, :, -1].cumsum(axis=1)[:, -1]
+
+
+def _lookup(table: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """:func:`ipeep.tpc.kernels.table_at` at speeds ``v`` [m/s] (the same formula, vectorised) [N]."""
+    x = v * (1.0 / SPEED_TABLE_STEP_M_PER_S)
+    i = np.minimum(x.astype(np.int64), len(table) - 2)
+    lo = table[i]
+    return lo + (table[i + 1] - lo) * (x - i)
+
+
+def _mechanics(k: Any, cap: Capability, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray, curve_n: np.ndarray,
+               proportional: bool) -> tuple[Any, ...]:
+    """Per-step mechanics (:func:`ipeep.tpc.kernels.steps_kernel`): compiled, or its numpy twin (same bits).
+
+    Returns
+    -------
+    tuple
+        ``dt, vm, acceleration, effort, traction, electric, friction, frac`` (arrays per step), the
+        ``STEP_*`` sums and the first steps the tables cannot hold (tractive, braking; -1 for none).
+    """
+    d = cap.davis
+    a, b, c, m_eff = d.a_n, d.b_n_s_per_m, d.c_kg_per_m, cap.effective_mass_kg
+    tol = CAPABILITY_TOLERANCE
+    n = len(s) - 1
+    if k.compiled:
+        outs = jit.outputs(k, n, 8)
+        part, sums = jit.outputs(k, kernels.STEP_SUMS, 2)
+        (bad,) = jit.outputs(k, 2, 1, integer=True)
+        k.steps_kernel(*jit.inputs(k, s, v, grade_n, curve_n, cap.tractive, cap.brake, cap.electric_brake),
+                       1.0 / SPEED_TABLE_STEP_M_PER_S, len(cap.speeds) - 2, a, b, c, m_eff, proportional, tol,
+                       *outs, part, sums, bad)
+        return (*outs, sums, (int(bad[0]), int(bad[1])))
+    ds = s[1:] - s[:-1]
+    v0, v1 = v[:-1], v[1:]
+    mean = 0.5 * (v0 + v1)
+    dt = 2.0 * ds / np.maximum(v0 + v1, 1e-300)
+    rolling = (a + b * mean) * ds
+    aero = c * 0.5 * (v0 * v0 + v1 * v1) * ds
+    curve = 0.5 * (curve_n[:-1] + curve_n[1:]) * ds
+    grade = 0.5 * (grade_n[:-1] + grade_n[1:]) * ds
+    work = 0.5 * m_eff * (v1 * v1 - v0 * v0) + rolling + aero + curve + grade
+    effort = work / ds
+    bad = []
+    for table, sign in ((cap.tractive, 1.0), (cap.brake, -1.0)):
+        over = np.nonzero(sign * effort > np.maximum(_lookup(table, v0), _lookup(table, v1)) * (1.0 + tol) + 1.0)[0]
+        bad.append(int(over[0]) if over.size else -1)
+    traction = np.maximum(work, 0.0)
+    braking = np.maximum(-work, 0.0)
+    available = _lookup(cap.electric_brake, mean) * ds
+    zeros = np.zeros(n)
+    if proportional:
+        service = _lookup(cap.brake, mean)
+        share = np.divide(available, service * ds, out=zeros.copy(), where=service > 0.0)
+        electric = braking * np.minimum(np.maximum(share, 0.0), 1.0)
+    else:
+        electric = np.minimum(braking, available)
+    full = _lookup(cap.tractive, mean)
+    frac = np.where(work > 0.0, np.divide(effort, full, out=zeros.copy(), where=full > 0.0),
+                    np.divide(electric, available, out=zeros.copy(), where=available > 0.0))
+    acceleration = (v1 * v1 - v0 * v0) / (2.0 * ds)
+    sums = _blocked_sums(np.stack((dt, rolling, aero, curve, traction)))
+    return dt, mean, acceleration, effort, traction, electric, braking - electric, frac, sums, tuple(bad)
+
+
+def _flows(k: Any, traction: np.ndarray, electric: np.ndarray, friction: np.ndarray, dt: np.ndarray,
+           etas: list[np.ndarray], receptivity: np.ndarray, aux_w: float, regenerative: bool, resistors_fitted: bool,
+           storage: bool, store: tuple[float, ...]) -> tuple[Any, ...]:
+    """Energy flows per step (:func:`ipeep.tpc.kernels.flows_kernel`): compiled, or its numpy twin (same bits).
+
+    ``store`` is the energy stored at the start [J], capacity [J], power limit [W], charge and discharge
+    efficiencies [-]. On-board storage is a recurrence over the steps, so without the compiler it runs the
+    kernel's own source.
+
+    Returns
+    -------
+    tuple
+        ``line, propulsion, drive, motor_in, electric, friction`` (arrays per step), the ``FLOW_*`` sums and the
+        energy stored at the end [J].
+    """
+    n = len(dt)
+    if k.compiled or storage:
+        line, propulsion, drive, motor_in = jit.outputs(k, n, 4)
+        part, sums = jit.outputs(k, kernels.FLOW_SUMS, 2)
+        electric, friction, traction_in, dt_in, *rest = jit.inputs(k, electric, friction, traction, dt, *etas,
+                                                                  receptivity)
+        end = k.flows_kernel(traction_in, electric, friction, dt_in, *rest, aux_w, regenerative, resistors_fitted,
+                             storage, *(float(x) for x in store[1:]), float(store[0]), line, propulsion, drive,
+                             motor_in, part, sums)
+        arrays = (np.asarray(x, dtype=float) for x in (line, propulsion, drive, motor_in, electric, friction))
+        return (*arrays, np.asarray(sums, dtype=float), end)
+    g, m, p = etas
+    gear_in = traction / g
+    into_motor = gear_in / m
+    pc_in = into_motor / p
+    resistors = refused = np.zeros(n)
+    if regenerative:
+        surplus = np.maximum(electric * g * m * p - aux_w * dt - pc_in, 0.0)
+        refused = (1.0 - receptivity) * surplus
+        if resistors_fitted:
+            resistors = refused / p
+        else:
+            cut = refused / (g * m * p)
+            electric = electric - cut
+            friction = friction + cut
+    gear_out = electric * g
+    motor_out = gear_out * m
+    if not regenerative:
+        resistors = motor_out
+    pc_out = (motor_out - resistors) * p
+    line = pc_in + aux_w * dt - pc_out
+    zeros = np.zeros(n)
+    sums = _blocked_sums(np.stack((
+        np.where(line > 0.0, line, 0.0), np.where(line < 0.0, -line, 0.0), pc_in - into_motor, into_motor - gear_in,
+        gear_in - traction, (motor_out - resistors) - pc_out, gear_out - motor_out, electric - gear_out, resistors,
+        refused, friction, electric, zeros, zeros)))
+    return line, pc_in - pc_out, into_motor, into_motor, electric, friction, sums, float(store[0])
 
 
 def _complex(trainset: Trainset, cap: Capability, dt: np.ndarray, line: np.ndarray, propulsion: np.ndarray,
@@ -261,38 +347,6 @@ def _complex(trainset: Trainset, cap: Capability, dt: np.ndarray, line: np.ndarr
             "average_power_factor": active / apparent if apparent > 0 else 1.0}
 
 
-def _storage(store: EnergyStorage, demand: np.ndarray, spare: np.ndarray,
-             dt: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
-    """Charge and discharge of on-board storage at the dc link, step by step (one pass, bounded by the steps).
-
-    Braking energy at the dc link (``spare`` [J], after the gear and motors) charges the store first, within its
-    power limit and free capacity; in traction it delivers to the dc link (``demand`` [J]) within its power limit
-    and stored energy. Stored energy rises by :math:`\\eta_c E_{charge}` and falls by
-    :math:`E_{deliver} / \\eta_d`, so the loss is :math:`(1 - \\eta_c) E_{charge} + (1/\\eta_d - 1) E_{deliver}`.
-
-    Returns
-    -------
-    tuple
-        Charge and delivery per step [J], reduction of stored energy over the run [J], storage losses [J].
-    """
-    capacity, limit_w = store.capacity, store.max_power
-    eta_c, eta_d = store.charge_efficiency, store.discharge_efficiency
-    e = e0 = store.initial_charge * capacity
-    charge, deliver = np.zeros_like(dt), np.zeros_like(dt)
-    for i, (need, extra, step) in enumerate(zip(demand.tolist(), spare.tolist(), dt.tolist(), strict=True)):
-        limit = limit_w * step
-        if extra > 0.0:
-            c = min(extra, limit, max(capacity - e, 0.0) / eta_c)
-            charge[i] = c
-            e = min(e + c * eta_c, capacity)
-        elif need > 0.0:
-            d = min(need, limit, e * eta_d)
-            deliver[i] = d
-            e = max(e - d / eta_d, 0.0)
-    losses = float((charge * (1.0 - eta_c)).sum() + (deliver * (1.0 / eta_d - 1.0)).sum())
-    return charge, deliver, e0 - e, losses
-
-
 def _fuel_m3(trainset: Trainset, line: np.ndarray, dt: np.ndarray, traction: np.ndarray, aux_w: float,
              dwell_s: float) -> float:
     """Fuel burnt [m^3] from the fuel-versus-power curve (linear, held at its ends).
@@ -315,15 +369,6 @@ class CapabilityError(InputError):
     def __init__(self, message: str, position_m: float | None = None):
         super().__init__(message)
         self.position_m = position_m
-
-
-def _check(effort: np.ndarray, limit: np.ndarray, s: np.ndarray, message: str,
-           stations: Sequence[tuple[str, float]]) -> None:
-    bad = np.nonzero(effort > limit)[0]
-    if bad.size:
-        i = int(bad[0])
-        raise CapabilityError(f"{message} between {place(s[i], stations)} and {milepost(s[i + 1])} "
-                              f"(needs {effort[i] / 1e3:.0f} kN, has {limit[i] / 1e3:.0f} kN)", float(s[i]))
 
 
 def potential_energy_reduction(mass_kg: float, mean_elevation_start_m: float, mean_elevation_end_m: float) -> float:

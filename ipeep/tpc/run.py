@@ -26,6 +26,8 @@ References
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -66,6 +68,11 @@ CONTROL_KEYS = ("cruise_speed_m_per_s", "coast_ratio", "max_acceleration_m_per_s
 MAX_BISECTIONS = 60
 TIME_ALLOWANCE_TOLERANCE_S = 0.5
 """How closely the time-allowance mode meets its target run time [s]."""
+
+SETUP_CACHE_SIZE = 16
+"""Setups (grid, profile forces, capability tables) of the most recent train/route/options kept for reuse."""
+_setups: OrderedDict[tuple[Any, ...], _Setup] = OrderedDict()
+_setups_lock = threading.Lock()
 
 
 @dataclass(frozen=True, eq=False)
@@ -280,13 +287,9 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
         raise InputError(f"unknown mode {mode!r}; expected min_time or time_allowance", field="mode")
     if mode == "time_allowance" and (target_run_time_s is None or not target_run_time_s > 0):
         raise InputError("time_allowance mode needs a positive target_run_time_s", field="target_run_time_s")
-    if restrictions is None:
-        from ipeep.curves import curve_restrictions
-
-        restrictions = curve_restrictions(trainset, corridor) if corridor.curves else []
     refine: list[tuple[float, float, int]] = []
     while True:
-        setup = _Setup(trainset, corridor, restrictions, load_factor, step_s, control, refine)
+        setup = _setup(trainset, corridor, restrictions, load_factor, step_s, control, tuple(refine))
         try:
             if mode == "min_time":
                 return setup.run(control.get("coast_ratio", 0.0), control.get("cruise_speed_m_per_s", math.inf))
@@ -298,6 +301,36 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
                 raise
             half = setup.cap.length_m + REFINE_MARGIN_M
             refine.append((exc.position_m - half, exc.position_m + half, REFINE_FACTOR))
+
+
+def _setup(trainset: Trainset, corridor: Corridor, restrictions: Sequence[SpeedRestriction] | None,
+           load_factor: float | None, step_s: float, control: dict[str, float],
+           refine: tuple[tuple[float, float, int], ...]) -> _Setup:
+    """The :class:`_Setup` of these inputs, from the cache of the last :data:`SETUP_CACHE_SIZE` ones or built.
+
+    The inputs are frozen models, so a train and a route that are the same objects as a cached setup's, with the
+    same restrictions (``None``: this train's curve speeds on this route), load factor, step, control limits and
+    refinements, have that setup: the grid, the profile forces and the capability tables are built once for all
+    the runs of one train on one route (repeated runs, coasting or cruising variants). Each entry holds its
+    train and route, so an identity it is keyed by cannot be reused by another object while it is cached.
+    """
+    key = (id(trainset), id(corridor), None if restrictions is None else tuple(restrictions), load_factor, step_s,
+           control.get("max_acceleration_m_per_s2"), control.get("service_deceleration_m_per_s2"), refine)
+    with _setups_lock:
+        setup = _setups.get(key)
+        if setup is not None:
+            _setups.move_to_end(key)
+            return setup
+    if restrictions is None:
+        from ipeep.curves import curve_restrictions
+
+        restrictions = curve_restrictions(trainset, corridor) if corridor.curves else []
+    setup = _Setup(trainset, corridor, restrictions, load_factor, step_s, control, refine)
+    with _setups_lock:
+        _setups[key] = setup
+        while len(_setups) > SETUP_CACHE_SIZE:
+            _setups.popitem(last=False)
+    return setup
 
 
 def _time_allowance(setup: _Setup, target: float) -> Run:
