@@ -159,8 +159,10 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
     at = np.array([v for _, _, v in starts])
     keep = (pos > nodes[idx - 1] + EPS) & (pos < nodes[idx] - EPS)
     idx, pos, at = idx[keep], pos[keep], at[keep]
-    return (np.insert(nodes, idx, pos), np.insert(env, idx, at), np.insert(forces, idx, np.interp(pos, nodes, forces)),
-            np.insert(np.arange(len(nodes)), idx, -1))
+    # one insertion into the stacked columns (node indices are exact as floats)
+    merged = np.insert(np.stack((nodes, env, forces, np.arange(len(nodes), dtype=float))), idx,
+                       np.stack((pos, at, np.interp(pos, nodes, forces), np.full(len(idx), -1.0))), axis=1)
+    return merged[0], merged[1], merged[2], merged[3].astype(np.int64)
 
 
 def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capability,

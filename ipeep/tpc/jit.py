@@ -37,7 +37,7 @@ AUTO_THRESHOLD_NODES = 150_000
 
 HELPERS = ("table_at", "flush")
 
-KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel")
+KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel", "trajectory_kernel")
 
 PURE = SimpleNamespace(**{name: getattr(_pure, name) for name in KERNELS}, compiled=False)
 
@@ -142,6 +142,8 @@ def _warm(compiled: dict[str, Any]) -> None:
     compiled["flows_kernel"](one, np.zeros(1), np.zeros(1), one, one, one, one, one, 0.0, True, False, False,
                              1.0, 1.0, 1.0, 1.0, 0.0, np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1),
                              np.zeros(14), np.zeros(14))
+    compiled["trajectory_kernel"](s, v, one, one, one, one, np.array([0.0, 0.0]), 0.0,
+                                  *[np.zeros(2) for _ in range(7)])
 
 
 def compile_now() -> bool:

@@ -447,3 +447,66 @@ def flows_kernel(traction, electric, friction, dt, eta_g, eta_m, eta_p, receptiv
             flush(part, sums)
     flush(part, sums)
     return e
+
+
+def trajectory_kernel(s, v, dt, line, acceleration, effort, dwell, aux_w, position, time, speed, accel, force,
+                      power, energy):
+    """The trajectory's columns with the dwells inserted (:meth:`ipeep.tpc.run._Setup._trajectory`).
+
+    A node with a dwell appears twice (arrival, departure) with a dwell segment between them at zero
+    acceleration and effort and the auxiliary power; time and net line energy are running sums of the
+    segments, power is each segment's energy over its time.
+
+    Parameters
+    ----------
+    s, v : sequence of float
+        Node positions [m] and speeds [m/s].
+    dt, line, acceleration, effort : sequence of float
+        Per step: time [s], line energy [J], acceleration [m/s^2], control effort [N].
+    dwell : sequence of float
+        Dwell at each node [s] (zero where none).
+    aux_w : float
+        Auxiliary power [W].
+    position, time, speed, accel, force, power, energy : mutable sequences of float
+        Output columns (``len(s)`` plus the number of dwells): [m], [s], [m/s], [m/s^2], [N], [W], [J].
+
+    Returns
+    -------
+    int
+        The number of rows written.
+    """
+    n = len(s)
+    k = 0
+    t = 0.0
+    e = 0.0
+    for i in range(n):
+        position[k] = s[i]
+        speed[k] = v[i]
+        time[k] = t
+        energy[k] = e
+        wait = dwell[i]
+        if wait > 0.0:
+            drawn = aux_w * wait
+            accel[k] = 0.0
+            force[k] = 0.0
+            power[k] = drawn / wait
+            t += wait
+            e += drawn
+            k += 1
+            position[k] = s[i]
+            speed[k] = v[i]
+            time[k] = t
+            energy[k] = e
+        if i < n - 1:
+            step = dt[i]
+            accel[k] = acceleration[i]
+            force[k] = effort[i]
+            power[k] = line[i] / step if step > 0.0 else line[i] / 1.0
+            t += step
+            e += line[i]
+        else:
+            accel[k] = 0.0
+            force[k] = 0.0
+            power[k] = 0.0
+        k += 1
+    return k

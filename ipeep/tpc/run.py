@@ -38,6 +38,7 @@ from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
 from ipeep.restrictions import SpeedRestriction
+from ipeep.tpc import jit
 from ipeep.tpc.capability import capability
 from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
 from ipeep.tpc.ledger import CapabilityError, ledger, potential_energy_reduction, to_kwh
@@ -73,6 +74,8 @@ SETUP_CACHE_SIZE = 16
 """Setups (grid, profile forces, capability tables) of the most recent train/route/options kept for reuse."""
 _setups: OrderedDict[tuple[Any, ...], _Setup] = OrderedDict()
 _setups_lock = threading.Lock()
+CURVES_PER_SETUP = 8
+"""Capability curves (one per top speed) a setup keeps; a time-allowance search meets a new top speed each run."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -420,6 +423,7 @@ class _Setup:
         node_caps[index] = 0.0
         self.node_caps = node_caps
         self.load_factor = trainset.operation.load_factor if load_factor is None else load_factor
+        self._curves: dict[float, dict[str, np.ndarray]] = {}
 
     def profile_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
@@ -512,18 +516,29 @@ class _Setup:
             intensity["gallons_per_mile"] = energy["fuel_gallons"] / miles
             intensity["seat_miles_per_gallon"] = (seats * miles / energy["fuel_gallons"]
                                                   if seats and energy["fuel_gallons"] > 0 else None)
-        level = np.linspace(0.0, float(v.max()) * 1.1 if v.max() > 0 else 1.0, 200)
-        curves = {
-            "speed_m_per_s": level,
-            "tractive_effort_n": cap.lookup(cap.tractive, level),
-            "braking_effort_n": cap.lookup(cap.brake, level),
-            "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
-            "acceleration_m_per_s2": cap.acceleration_level(level),
-            "deceleration_m_per_s2": cap.deceleration_level(level),
-        }
+        curves = {name: column.copy() for name, column in self._capability_curves(float(v.max())).items()}
         return Run(summary=summary, energy=energy, intensity=intensity, trajectory=traj, stations=stations,
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
                    assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
+
+    def _capability_curves(self, top_m_per_s: float) -> dict[str, np.ndarray]:
+        """Level tangent track curves of figure A-4 up to 1.1 x the run's top speed [m/s], 200 points (built once
+        per top speed: runs of one setup mostly share it)."""
+        curves = self._curves.get(top_m_per_s)
+        if curves is None:
+            cap = self.cap
+            level = np.linspace(0.0, top_m_per_s * 1.1 if top_m_per_s > 0 else 1.0, 200)
+            curves = {
+                "speed_m_per_s": level,
+                "tractive_effort_n": cap.lookup(cap.tractive, level),
+                "braking_effort_n": cap.lookup(cap.brake, level),
+                "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
+                "acceleration_m_per_s2": cap.acceleration_level(level),
+                "deceleration_m_per_s2": cap.deceleration_level(level),
+            }
+            if len(self._curves) < CURVES_PER_SETUP:
+                self._curves[top_m_per_s] = curves
+        return curves
 
     def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""
@@ -534,26 +549,29 @@ class _Setup:
             st = stop_pos.get(round(float(s[i]), 6))
             if st is not None and 0 < i < n - 1:
                 dwell_at[i] = st.dwell
-        aux = self.cap.auxiliary_power_w
-        reps = np.where(dwell_at > 0, 2, 1)
-        pos = np.repeat(s, reps)
-        spd = np.repeat(v, reps)
-        # output segment order: at each node its dwell (if any), then the step to the next node (if any)
-        at_stop = np.nonzero(dwell_at > 0)[0]
-
-        def interleave(at_dwell: np.ndarray | float, per_step: np.ndarray) -> np.ndarray:
-            return np.insert(per_step, at_stop, at_dwell)
-
-        seg_t = interleave(dwell_at[at_stop], steps.dt)
-        seg_e = interleave(aux * dwell_at[at_stop], steps.line_energy)
-        seg_a = interleave(0.0, steps.acceleration)
-        seg_f = interleave(0.0, steps.effort)
-        time = np.concatenate(([0.0], np.cumsum(seg_t)))
-        energy = np.concatenate(([0.0], np.cumsum(seg_e)))
-        power = np.concatenate((seg_e / np.where(seg_t > 0, seg_t, 1.0), [0.0]))
-        traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd,
-                          acceleration_m_per_s2=np.concatenate((seg_a, [0.0])),
-                          effort_n=np.concatenate((seg_f, [0.0])), power_w=power, energy_j=energy)
+        aux = float(self.cap.auxiliary_power_w)
+        k = jit.kernels(0)
+        if k.compiled:
+            columns = jit.outputs(k, n + int(np.count_nonzero(dwell_at)), 7)
+            k.trajectory_kernel(s, v, steps.dt, steps.line_energy, steps.acceleration, steps.effort, dwell_at, aux,
+                                *columns)
+            pos, time, spd, acceleration, effort, power, energy = columns
+        else:  # the kernel's numpy twin (the same bits)
+            reps = np.where(dwell_at > 0, 2, 1)
+            pos = np.repeat(s, reps)
+            spd = np.repeat(v, reps)
+            # output segment order: at each node its dwell (if any), then the step to the next node (if any)
+            at_stop = np.nonzero(dwell_at > 0)[0]
+            order = np.insert(np.stack((steps.dt, steps.line_energy, steps.acceleration, steps.effort)), at_stop,
+                              np.stack((dwell_at[at_stop], aux * dwell_at[at_stop], 0.0 * at_stop, 0.0 * at_stop)),
+                              axis=1)
+            seg_t, seg_e, seg_a, seg_f = order
+            time = np.concatenate(([0.0], np.cumsum(seg_t)))
+            energy = np.concatenate(([0.0], np.cumsum(seg_e)))
+            power = np.concatenate((seg_e / np.where(seg_t > 0, seg_t, 1.0), [0.0]))
+            acceleration, effort = np.concatenate((seg_a, [0.0])), np.concatenate((seg_f, [0.0]))
+        traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd, acceleration_m_per_s2=acceleration,
+                          effort_n=effort, power_w=power, energy_j=energy)
         stations = []
         for st in self.passed:
             j = int(np.searchsorted(pos, st.position - 1e-6))
