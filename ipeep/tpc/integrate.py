@@ -159,10 +159,18 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
     at = np.array([v for _, _, v in starts])
     keep = (pos > nodes[idx - 1] + EPS) & (pos < nodes[idx] - EPS)
     idx, pos, at = idx[keep], pos[keep], at[keep]
-    # one insertion into the stacked columns (node indices are exact as floats)
-    merged = np.insert(np.stack((nodes, env, forces, np.arange(len(nodes), dtype=float))), idx,
-                       np.stack((pos, at, np.interp(pos, nodes, forces), np.full(len(idx), -1.0))), axis=1)
-    return merged[0], merged[1], merged[2], merged[3].astype(np.int64)
+    fat = np.interp(pos, nodes, forces)
+    k = jit.kernels(0)
+    if not k.compiled:  # the kernel's numpy twin (a copy either way): one insertion into the stacked columns
+        merged = np.insert(np.stack((nodes, env, forces, np.arange(len(nodes), dtype=float))), idx,
+                           np.stack((pos, at, fat, np.full(len(idx), -1.0))), axis=1)
+        return merged[0], merged[1], merged[2], merged[3].astype(np.int64)
+    size = len(nodes) + len(idx)
+    out_nodes, out_env, out_forces = jit.outputs(k, size, 3)
+    (origin,) = jit.outputs(k, size, 1, integer=True)
+    k.merge_kernel(*jit.inputs(k, nodes, env, forces), idx.astype(np.int64), *jit.inputs(k, pos, at, fat),
+                   out_nodes, out_env, out_forces, origin)
+    return out_nodes, out_env, out_forces, origin
 
 
 def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capability,

@@ -37,7 +37,7 @@ AUTO_THRESHOLD_NODES = 150_000
 
 HELPERS = ("table_at", "flush")
 
-KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel", "trajectory_kernel")
+KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel", "trajectory_kernel", "merge_kernel")
 
 PURE = SimpleNamespace(**{name: getattr(_pure, name) for name in KERNELS}, compiled=False)
 
@@ -118,7 +118,7 @@ def outputs(k: SimpleNamespace, size: int, count: int, integer: bool = False) ->
     import numpy as np
 
     if k.compiled:
-        return [np.zeros(size, dtype=np.int64 if integer else np.float64) for _ in range(count)]
+        return list(np.zeros((count, size), dtype=np.int64 if integer else np.float64))  # one allocation
     return [[0 if integer else 0.0] * size for _ in range(count)]
 
 
@@ -144,6 +144,8 @@ def _warm(compiled: dict[str, Any]) -> None:
                              np.zeros(14), np.zeros(14))
     compiled["trajectory_kernel"](s, v, one, one, one, one, np.array([0.0, 0.0]), 0.0,
                                   *[np.zeros(2) for _ in range(7)])
+    compiled["merge_kernel"](s, s, s, np.ones(1, dtype=np.int64), one, one, one, np.zeros(3), np.zeros(3), np.zeros(3),
+                             np.zeros(3, dtype=np.int64))
 
 
 def compile_now() -> bool:

@@ -510,3 +510,44 @@ def trajectory_kernel(s, v, dt, line, acceleration, effort, dwell, aux_w, positi
             power[k] = 0.0
         k += 1
     return k
+
+
+def merge_kernel(nodes, env, forces, idx, pos, at, fat, out_nodes, out_env, out_forces, origin):
+    """Insert points into the node columns (:func:`ipeep.tpc.integrate.insert_brake_starts`): a copy, no arithmetic.
+
+    Parameters
+    ----------
+    nodes, env, forces : sequence of float
+        Node positions [m], envelope [m/s], grade plus curve force [N].
+    idx : sequence of int
+        For each inserted point (increasing) the node it goes before.
+    pos, at, fat : sequence of float
+        Position [m], envelope [m/s] and force [N] of each inserted point.
+    out_nodes, out_env, out_forces : mutable sequences of float
+        Output columns (``len(nodes) + len(idx)``).
+    origin : mutable sequence of int
+        Output: the input node of each output node, -1 for an inserted point.
+
+    Returns
+    -------
+    int
+        The number of output nodes.
+    """
+    n = len(nodes)
+    m = len(idx)
+    k = 0
+    j = 0
+    for i in range(n):
+        while j < m and idx[j] == i:
+            out_nodes[k] = pos[j]
+            out_env[k] = at[j]
+            out_forces[k] = fat[j]
+            origin[k] = -1
+            k += 1
+            j += 1
+        out_nodes[k] = nodes[i]
+        out_env[k] = env[i]
+        out_forces[k] = forces[i]
+        origin[k] = i
+        k += 1
+    return k

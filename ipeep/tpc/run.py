@@ -424,6 +424,22 @@ class _Setup:
         self.node_caps = node_caps
         self.load_factor = trainset.operation.load_factor if load_factor is None else load_factor
         self._curves: dict[float, dict[str, np.ndarray]] = {}
+        vehicles = trainset.vehicles
+        self.consist = (len(vehicles), trainset.trailing_vehicles, trainset.seats, self.cap.mass_kg / SHORT_TON_KG,
+                        sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG)
+        self.train_summary = {
+            "train": trainset.name,
+            "route": corridor.name,
+            "propulsion": trainset.propulsion.type.value,
+            "vehicles": len(vehicles),
+            "powered_vehicles": trainset.powered_vehicles,
+            "trailing_vehicles": trainset.trailing_vehicles,
+            "motors": sum(x.motors for x in vehicles),
+            "motors_per_powered_vehicle": max((x.motors for x in vehicles if x.powered), default=0),
+            "seats": trainset.seats,
+        }
+        self.stop_places = {round(st.position, 6): st for st in self.stop_index.values()}
+        self.passed_at = np.array([st.position for st in self.passed], dtype=float)
 
     def profile_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
@@ -466,23 +482,11 @@ class _Setup:
         residual = energy.pop("residual")
         distance = float(s[-1] - s[0])
         miles = distance / MILE_M
-        vehicles = ts.vehicles
-        n_cars, n_trailing = len(vehicles), ts.trailing_vehicles
-        tons = cap.mass_kg / SHORT_TON_KG
-        trailing_tons = sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG
+        n_cars, n_trailing, seats, tons, trailing_tons = self.consist
         net = energy["net_input"]
         powers = traj.power_w
-        seats = ts.seats
         summary = {
-            "train": ts.name,
-            "route": corridor.name,
-            "propulsion": ts.propulsion.type.value,
-            "vehicles": n_cars,
-            "powered_vehicles": ts.powered_vehicles,
-            "trailing_vehicles": n_trailing,
-            "motors": sum(x.motors for x in vehicles),
-            "motors_per_powered_vehicle": max((x.motors for x in vehicles if x.powered), default=0),
-            "seats": seats,
+            **self.train_summary,
             "load_factor": self.load_factor,
             "mass_kg": cap.mass_kg,
             "effective_mass_kg": cap.effective_mass_kg,
@@ -543,10 +547,9 @@ class _Setup:
     def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""
         n = len(s)
-        stop_pos = {round(st.position, 6): st for st in self.stop_index.values()}
         dwell_at = np.zeros(n)
         for i in np.nonzero(v == 0.0)[0]:
-            st = stop_pos.get(round(float(s[i]), 6))
+            st = self.stop_places.get(round(float(s[i]), 6))
             if st is not None and 0 < i < n - 1:
                 dwell_at[i] = st.dwell
         aux = float(self.cap.auxiliary_power_w)
@@ -573,9 +576,9 @@ class _Setup:
         traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd, acceleration_m_per_s2=acceleration,
                           effort_n=effort, power_w=power, energy_j=energy)
         stations = []
-        for st in self.passed:
-            j = int(np.searchsorted(pos, st.position - 1e-6))
-            k = int(np.searchsorted(pos, st.position + 1e-6, side="right")) - 1
+        first = np.searchsorted(pos, self.passed_at - 1e-6).tolist()
+        last = (np.searchsorted(pos, self.passed_at + 1e-6, side="right") - 1).tolist()
+        for st, j, k in zip(self.passed, first, last, strict=True):
             if j >= len(pos) or abs(pos[j] - st.position) > 1e-6:
                 t_pass = float(np.interp(st.position, pos, time))
                 j_t = k_t = t_pass
