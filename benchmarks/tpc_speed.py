@@ -1,9 +1,12 @@
 """Speed of the train performance calculator against its targets (issue 17), with ALTRIOS side by side.
 
 1. The bundled Metroliner on the bundled Washington - New York corridor, curve speeds applied as ``ipeep run``
-   does, with the compiled kernels and with the pure-Python ones (target: median <= 2 ms compiled).
+   does, with the compiled kernels and with the pure-Python ones (target: median <= 2 ms compiled). Repeated runs
+   of one train on one route reuse its setup (grid, profile forces, capability tables, curve speeds:
+   :func:`ipeep.tpc.run.simulate` caches them); the first run of new train and route objects builds it, and that
+   figure is printed too (copies of the models each run).
 2. The cost of a run split into a fixed part and a per-node part: a least-squares line through the run time of
-   the bundled NEC trip at steps 0.25 ... 4 s (more nodes, same route and setup).
+   the bundled NEC trip at steps 0.25 ... 4 s (more nodes, same route), for repeated runs and for new objects.
 3. ALTRIOS 1.1.0 (NREL, Rust core) on a synthetic 100-mile route (five speed limits, a 1 % grade over 10 km,
    one curve) with the same train on both sides: ALTRIOS's default diesel consist (two ``Locomotive.default()``
    and eight ``Intermodal_Empty`` cars), whose masses, Strap resistance, wheel power, traction force limit and
@@ -132,23 +135,33 @@ def nec(repeats: int) -> None:
             verdict = f"  ({'meets' if ms <= NEC_TARGET_MS else 'MISSES'} the {NEC_TARGET_MS:g} ms target)"
         print(f"   {label:12s} {ms:7.2f} ms median, {run.summary['nodes']} nodes, run time "
               f"{run.summary['run_time_s']:.1f} s{verdict}")
+        if policy == "eager":
+            ms, fresh = median_ms(lambda: simulate(train.model_copy(), corridor.model_copy()), repeats)
+            print(f"   {'':12s} {ms:7.2f} ms median for new train and route objects each run (setup and curve "
+                  f"speeds built)")
     same = results["off"].summary == results["eager"].summary and results["off"].energy == results["eager"].energy
-    print(f"   compiled and pure runs identical: {same}")
+    same = same and fresh.summary == results["eager"].summary and fresh.energy == results["eager"].energy
+    print(f"   compiled, pure and new-object runs identical: {same}")
 
     print("2. Fixed and per-node cost (NEC trip at steps 0.25-4 s; least squares t = fixed + per_node x nodes)")
     limits = curve_restrictions(train, corridor)
-    for policy in ("eager", "off"):
+    for policy, new_objects in (("eager", False), ("eager", True), ("off", False)):
         os.environ["IPEEP_JIT"] = policy
         nodes, times = [], []
         for step in (4.0, 2.0, 1.0, 0.5, 0.25):
-            ms, run = median_ms(lambda s=step: simulate(train, corridor, restrictions=limits, step_s=s),
-                                max(3, repeats // 3))
+            if new_objects:
+                def once(s=step):
+                    return simulate(train.model_copy(), corridor.model_copy(), restrictions=limits, step_s=s)
+            else:
+                def once(s=step):
+                    return simulate(train, corridor, restrictions=limits, step_s=s)
+            ms, run = median_ms(once, max(3, repeats // 3))
             nodes.append(run.summary["nodes"])
             times.append(ms)
         per_node, fixed = np.polyfit(nodes, times, 1)
-        label = "compiled" if policy == "eager" else "pure Python"
+        label = ("compiled" if policy == "eager" else "pure Python") + (", new objects" if new_objects else "")
         share = fixed / (fixed + per_node * nodes[1])
-        print(f"   {label:12s} fixed {fixed:6.2f} ms + {per_node * 1e6:7.1f} ns per node "
+        print(f"   {label:25s} fixed {fixed:6.2f} ms + {per_node * 1e6:7.1f} ns per node "
               f"(at the default step the fixed part is {100 * share:.0f} % of a run)")
     os.environ["IPEEP_JIT"] = "eager"
 

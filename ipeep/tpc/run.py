@@ -277,6 +277,14 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
     ConvergenceError
         The time-allowance search did not meet the target within its bounded iterations.
 
+    Notes
+    -----
+    Everything that does not depend on the control strategy (the grid, the profile forces at its nodes, the
+    capability tables, the curve speeds) is built once per train and route objects, restrictions, load factor,
+    step and control limits and kept for the next runs (:data:`SETUP_CACHE_SIZE` of them): a repeated run, a
+    coasting or cruising variant and each try of the time-allowance search pay only the two passes and the
+    ledger. The inputs are frozen models, so the same objects always describe the same train and route.
+
     References
     ----------
     Sec. A.1.1 g (control philosophy), A.2 (TCM, IM, PDM) [1]_.
