@@ -26,6 +26,8 @@ References
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -36,6 +38,7 @@ from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
 from ipeep.restrictions import SpeedRestriction
+from ipeep.tpc import jit
 from ipeep.tpc.capability import capability
 from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
 from ipeep.tpc.ledger import CapabilityError, ledger, potential_energy_reduction, to_kwh
@@ -66,6 +69,13 @@ CONTROL_KEYS = ("cruise_speed_m_per_s", "coast_ratio", "max_acceleration_m_per_s
 MAX_BISECTIONS = 60
 TIME_ALLOWANCE_TOLERANCE_S = 0.5
 """How closely the time-allowance mode meets its target run time [s]."""
+
+SETUP_CACHE_SIZE = 16
+"""Setups (grid, profile forces, capability tables) of the most recent train/route/options kept for reuse."""
+_setups: OrderedDict[tuple[Any, ...], _Setup] = OrderedDict()
+_setups_lock = threading.Lock()
+CURVES_PER_SETUP = 8
+"""Capability curves (one per top speed) a setup keeps; a time-allowance search meets a new top speed each run."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -267,6 +277,14 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
     ConvergenceError
         The time-allowance search did not meet the target within its bounded iterations.
 
+    Notes
+    -----
+    Everything that does not depend on the control strategy (the grid, the profile forces at its nodes, the
+    capability tables, the curve speeds) is built once per train and route objects, restrictions, load factor,
+    step and control limits and kept for the next runs (:data:`SETUP_CACHE_SIZE` of them): a repeated run, a
+    coasting or cruising variant and each try of the time-allowance search pay only the two passes and the
+    ledger. The inputs are frozen models, so the same objects always describe the same train and route.
+
     References
     ----------
     Sec. A.1.1 g (control philosophy), A.2 (TCM, IM, PDM) [1]_.
@@ -280,13 +298,9 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
         raise InputError(f"unknown mode {mode!r}; expected min_time or time_allowance", field="mode")
     if mode == "time_allowance" and (target_run_time_s is None or not target_run_time_s > 0):
         raise InputError("time_allowance mode needs a positive target_run_time_s", field="target_run_time_s")
-    if restrictions is None:
-        from ipeep.curves import curve_restrictions
-
-        restrictions = curve_restrictions(trainset, corridor) if corridor.curves else []
     refine: list[tuple[float, float, int]] = []
     while True:
-        setup = _Setup(trainset, corridor, restrictions, load_factor, step_s, control, refine)
+        setup = _setup(trainset, corridor, restrictions, load_factor, step_s, control, tuple(refine))
         try:
             if mode == "min_time":
                 return setup.run(control.get("coast_ratio", 0.0), control.get("cruise_speed_m_per_s", math.inf))
@@ -298,6 +312,36 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
                 raise
             half = setup.cap.length_m + REFINE_MARGIN_M
             refine.append((exc.position_m - half, exc.position_m + half, REFINE_FACTOR))
+
+
+def _setup(trainset: Trainset, corridor: Corridor, restrictions: Sequence[SpeedRestriction] | None,
+           load_factor: float | None, step_s: float, control: dict[str, float],
+           refine: tuple[tuple[float, float, int], ...]) -> _Setup:
+    """The :class:`_Setup` of these inputs, from the cache of the last :data:`SETUP_CACHE_SIZE` ones or built.
+
+    The inputs are frozen models, so a train and a route that are the same objects as a cached setup's, with the
+    same restrictions (``None``: this train's curve speeds on this route), load factor, step, control limits and
+    refinements, have that setup: the grid, the profile forces and the capability tables are built once for all
+    the runs of one train on one route (repeated runs, coasting or cruising variants). Each entry holds its
+    train and route, so an identity it is keyed by cannot be reused by another object while it is cached.
+    """
+    key = (id(trainset), id(corridor), None if restrictions is None else tuple(restrictions), load_factor, step_s,
+           control.get("max_acceleration_m_per_s2"), control.get("service_deceleration_m_per_s2"), refine)
+    with _setups_lock:
+        setup = _setups.get(key)
+        if setup is not None:
+            _setups.move_to_end(key)
+            return setup
+    if restrictions is None:
+        from ipeep.curves import curve_restrictions
+
+        restrictions = curve_restrictions(trainset, corridor) if corridor.curves else []
+    setup = _Setup(trainset, corridor, restrictions, load_factor, step_s, control, refine)
+    with _setups_lock:
+        _setups[key] = setup
+        while len(_setups) > SETUP_CACHE_SIZE:
+            _setups.popitem(last=False)
+    return setup
 
 
 def _time_allowance(setup: _Setup, target: float) -> Run:
@@ -387,6 +431,23 @@ class _Setup:
         node_caps[index] = 0.0
         self.node_caps = node_caps
         self.load_factor = trainset.operation.load_factor if load_factor is None else load_factor
+        self._curves: dict[float, dict[str, np.ndarray]] = {}
+        vehicles = trainset.vehicles
+        self.consist = (len(vehicles), trainset.trailing_vehicles, trainset.seats, self.cap.mass_kg / SHORT_TON_KG,
+                        sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG)
+        self.train_summary = {
+            "train": trainset.name,
+            "route": corridor.name,
+            "propulsion": trainset.propulsion.type.value,
+            "vehicles": len(vehicles),
+            "powered_vehicles": trainset.powered_vehicles,
+            "trailing_vehicles": trainset.trailing_vehicles,
+            "motors": sum(x.motors for x in vehicles),
+            "motors_per_powered_vehicle": max((x.motors for x in vehicles if x.powered), default=0),
+            "seats": trainset.seats,
+        }
+        self.stop_places = {round(st.position, 6): st for st in self.stop_index.values()}
+        self.passed_at = np.array([st.position for st in self.passed], dtype=float)
 
     def profile_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
@@ -429,23 +490,11 @@ class _Setup:
         residual = energy.pop("residual")
         distance = float(s[-1] - s[0])
         miles = distance / MILE_M
-        vehicles = ts.vehicles
-        n_cars, n_trailing = len(vehicles), ts.trailing_vehicles
-        tons = cap.mass_kg / SHORT_TON_KG
-        trailing_tons = sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG
+        n_cars, n_trailing, seats, tons, trailing_tons = self.consist
         net = energy["net_input"]
         powers = traj.power_w
-        seats = ts.seats
         summary = {
-            "train": ts.name,
-            "route": corridor.name,
-            "propulsion": ts.propulsion.type.value,
-            "vehicles": n_cars,
-            "powered_vehicles": ts.powered_vehicles,
-            "trailing_vehicles": n_trailing,
-            "motors": sum(x.motors for x in vehicles),
-            "motors_per_powered_vehicle": max((x.motors for x in vehicles if x.powered), default=0),
-            "seats": seats,
+            **self.train_summary,
             "load_factor": self.load_factor,
             "mass_kg": cap.mass_kg,
             "effective_mass_kg": cap.effective_mass_kg,
@@ -479,52 +528,65 @@ class _Setup:
             intensity["gallons_per_mile"] = energy["fuel_gallons"] / miles
             intensity["seat_miles_per_gallon"] = (seats * miles / energy["fuel_gallons"]
                                                   if seats and energy["fuel_gallons"] > 0 else None)
-        level = np.linspace(0.0, float(v.max()) * 1.1 if v.max() > 0 else 1.0, 200)
-        curves = {
-            "speed_m_per_s": level,
-            "tractive_effort_n": cap.lookup(cap.tractive, level),
-            "braking_effort_n": cap.lookup(cap.brake, level),
-            "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
-            "acceleration_m_per_s2": cap.acceleration_level(level),
-            "deceleration_m_per_s2": cap.deceleration_level(level),
-        }
+        curves = {name: column.copy() for name, column in self._capability_curves(float(v.max())).items()}
         return Run(summary=summary, energy=energy, intensity=intensity, trajectory=traj, stations=stations,
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
                    assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
 
+    def _capability_curves(self, top_m_per_s: float) -> dict[str, np.ndarray]:
+        """Level tangent track curves of figure A-4 up to 1.1 x the run's top speed [m/s], 200 points (built once
+        per top speed: runs of one setup mostly share it)."""
+        curves = self._curves.get(top_m_per_s)
+        if curves is None:
+            cap = self.cap
+            level = np.linspace(0.0, top_m_per_s * 1.1 if top_m_per_s > 0 else 1.0, 200)
+            curves = {
+                "speed_m_per_s": level,
+                "tractive_effort_n": cap.lookup(cap.tractive, level),
+                "braking_effort_n": cap.lookup(cap.brake, level),
+                "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
+                "acceleration_m_per_s2": cap.acceleration_level(level),
+                "deceleration_m_per_s2": cap.deceleration_level(level),
+            }
+            if len(self._curves) < CURVES_PER_SETUP:
+                self._curves[top_m_per_s] = curves
+        return curves
+
     def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""
         n = len(s)
-        stop_pos = {round(st.position, 6): st for st in self.stop_index.values()}
         dwell_at = np.zeros(n)
         for i in np.nonzero(v == 0.0)[0]:
-            st = stop_pos.get(round(float(s[i]), 6))
+            st = self.stop_places.get(round(float(s[i]), 6))
             if st is not None and 0 < i < n - 1:
                 dwell_at[i] = st.dwell
-        aux = self.cap.auxiliary_power_w
-        reps = np.where(dwell_at > 0, 2, 1)
-        pos = np.repeat(s, reps)
-        spd = np.repeat(v, reps)
-        # output segment order: at each node its dwell (if any), then the step to the next node (if any)
-        at_stop = np.nonzero(dwell_at > 0)[0]
-
-        def interleave(at_dwell: np.ndarray | float, per_step: np.ndarray) -> np.ndarray:
-            return np.insert(per_step, at_stop, at_dwell)
-
-        seg_t = interleave(dwell_at[at_stop], steps.dt)
-        seg_e = interleave(aux * dwell_at[at_stop], steps.line_energy)
-        seg_a = interleave(0.0, steps.acceleration)
-        seg_f = interleave(0.0, steps.effort)
-        time = np.concatenate(([0.0], np.cumsum(seg_t)))
-        energy = np.concatenate(([0.0], np.cumsum(seg_e)))
-        power = np.concatenate((seg_e / np.where(seg_t > 0, seg_t, 1.0), [0.0]))
-        traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd,
-                          acceleration_m_per_s2=np.concatenate((seg_a, [0.0])),
-                          effort_n=np.concatenate((seg_f, [0.0])), power_w=power, energy_j=energy)
+        aux = float(self.cap.auxiliary_power_w)
+        k = jit.kernels(0)
+        if k.compiled:
+            columns = jit.outputs(k, n + int(np.count_nonzero(dwell_at)), 7)
+            k.trajectory_kernel(s, v, steps.dt, steps.line_energy, steps.acceleration, steps.effort, dwell_at, aux,
+                                *columns)
+            pos, time, spd, acceleration, effort, power, energy = columns
+        else:  # the kernel's numpy twin (the same bits)
+            reps = np.where(dwell_at > 0, 2, 1)
+            pos = np.repeat(s, reps)
+            spd = np.repeat(v, reps)
+            # output segment order: at each node its dwell (if any), then the step to the next node (if any)
+            at_stop = np.nonzero(dwell_at > 0)[0]
+            order = np.insert(np.stack((steps.dt, steps.line_energy, steps.acceleration, steps.effort)), at_stop,
+                              np.stack((dwell_at[at_stop], aux * dwell_at[at_stop], 0.0 * at_stop, 0.0 * at_stop)),
+                              axis=1)
+            seg_t, seg_e, seg_a, seg_f = order
+            time = np.concatenate(([0.0], np.cumsum(seg_t)))
+            energy = np.concatenate(([0.0], np.cumsum(seg_e)))
+            power = np.concatenate((seg_e / np.where(seg_t > 0, seg_t, 1.0), [0.0]))
+            acceleration, effort = np.concatenate((seg_a, [0.0])), np.concatenate((seg_f, [0.0]))
+        traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd, acceleration_m_per_s2=acceleration,
+                          effort_n=effort, power_w=power, energy_j=energy)
         stations = []
-        for st in self.passed:
-            j = int(np.searchsorted(pos, st.position - 1e-6))
-            k = int(np.searchsorted(pos, st.position + 1e-6, side="right")) - 1
+        first = np.searchsorted(pos, self.passed_at - 1e-6).tolist()
+        last = (np.searchsorted(pos, self.passed_at + 1e-6, side="right") - 1).tolist()
+        for st, j, k in zip(self.passed, first, last, strict=True):
             if j >= len(pos) or abs(pos[j] - st.position) > 1e-6:
                 t_pass = float(np.interp(st.position, pos, time))
                 j_t = k_t = t_pass
