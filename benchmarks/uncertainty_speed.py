@@ -29,7 +29,9 @@ def cpu_seconds() -> float:
 
 
 def step_profile(loaded, draws: int = 3) -> tuple[Counter, float]:
-    """CPU seconds per draw in each step of figure 2-1, and in drawing and re-validating the documents."""
+    """CPU seconds per draw in each step of figure 2-1, and in drawing and re-validating the documents, over
+    ``draws`` draws after a first one that is not counted (it pays the process's first-use costs, as each pool
+    worker does once)."""
     from ipeep.io.loader import parse
     from ipeep.model import Trainset
     from ipeep.review.process import STEPS, ReviewContext, TrainReview
@@ -37,10 +39,13 @@ def step_profile(loaded, draws: int = 3) -> tuple[Counter, float]:
 
     inputs = study_inputs(loaded)
     trains = [t.name for t in loaded.trainsets]
-    design = make_design(inputs, trains, draws, seed=0)
+    design = make_design(inputs, trains, draws + 1, seed=0)
     steps: Counter = Counter()
     machinery = 0.0
-    for i in range(draws):
+    for i in range(draws + 1):
+        if i == 1:
+            steps.clear()
+            machinery = 0.0
         ctx = ReviewContext(loaded)
         for k, name in enumerate(trains):
             start = time.process_time()
@@ -70,16 +75,20 @@ def main() -> None:
     from ipeep.review.build import build_document
     from ipeep.review.process import review_study
     from ipeep.sweep.executors import PoolExecutor
-    from ipeep.uncertainty.draws import run_uncertainty
+    from ipeep.uncertainty.draws import UNREPORTED_STEPS, run_uncertainty
     from ipeep.uncertainty.summary import summarize
 
     load_before = os.getloadavg()
     loaded = load_study(input_path("nec", "studies"))
     steps, machinery = step_profile(loaded)
-    per_draw = sum(steps.values()) + machinery
-    print(f"one draw in-process: {per_draw * 1000:.0f} ms CPU ({len(loaded.trainsets)} trainsets)")
+    per_draw = sum(v for k, v in steps.items() if k not in UNREPORTED_STEPS) + machinery
+    print(f"one draw in-process: {per_draw * 1000:.0f} ms CPU ({len(loaded.trainsets)} trainsets; the steps no "
+          "measure reads are timed but not run in a draw)")
     for label, seconds in steps.most_common():
-        print(f"  {label:<34} {seconds * 1000:7.1f} ms  {seconds / per_draw * 100:5.1f} %")
+        if label in UNREPORTED_STEPS:
+            print(f"  {label:<34} {seconds * 1000:7.1f} ms  (not run in a draw)")
+        else:
+            print(f"  {label:<34} {seconds * 1000:7.1f} ms  {seconds / per_draw * 100:5.1f} %")
     print(f"  {'draw documents, validate again':<34} {machinery * 1000:7.1f} ms  {machinery / per_draw * 100:5.1f} %")
 
     with tempfile.TemporaryDirectory() as tmp:
