@@ -89,17 +89,20 @@ class LinearSystem:
         self.check_stable()
         omega = 2 * np.pi * f
         nd, ni = self.mass.shape[0], len(self.input_names)
-        dynamic = np.zeros((f.size, nd, nd), dtype=complex)
-        rhs = np.zeros((f.size, nd, ni), dtype=complex)
-        # each element touches only the DOFs and inputs it joins: add its blocks there, element by element
+        # entries on the first axis, frequencies on the last: each element adds its few rows of n_freq values
+        # (the same sums, in element order, as adding its blocks to (n_freq, n_dof, n_dof) arrays)
+        dynamic = np.zeros((nd * nd, f.size), dtype=complex)
+        rhs = np.zeros((nd * ni, f.size), dtype=complex)
         for e in self.elements:
-            z = e.impedance(omega)[:, None, None]
+            z = e.impedance(omega)[None, :]
             rows, cols = np.flatnonzero(e.a), np.flatnonzero(e.b)
-            dynamic[:, rows[:, None], rows[None, :]] += z * np.outer(e.a[rows], e.a[rows])
+            dynamic[(rows[:, None] * nd + rows[None, :]).ravel()] += z * np.outer(e.a[rows], e.a[rows]).reshape(-1, 1)
             if cols.size:
-                rhs[:, rows[:, None], cols[None, :]] += z * np.outer(e.a[rows], e.b[cols])
-        lhs = -(omega**2)[:, None, None] * self.mass[None] + self.gravity_stiffness[None] + dynamic
-        return np.linalg.solve(lhs, rhs)
+                rhs[(rows[:, None] * ni + cols[None, :]).ravel()] += z * np.outer(e.a[rows], e.b[cols]).reshape(-1, 1)
+        lhs = -(omega**2)[None, :] * self.mass.reshape(-1, 1) + self.gravity_stiffness.reshape(-1, 1) + dynamic
+        # contiguous (n_freq, n, n) stacks: LAPACK's batched loop copies strided operands slowly
+        return np.linalg.solve(np.ascontiguousarray(lhs.reshape(nd, nd, f.size).transpose(2, 0, 1)),
+                               np.ascontiguousarray(rhs.reshape(nd, ni, f.size).transpose(2, 0, 1)))
 
 
 def unit(n: int, i: int) -> np.ndarray:

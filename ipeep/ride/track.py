@@ -52,6 +52,10 @@ HARMONIC_RELATIVE_WIDTH = 0.02
 """Standard deviation of the Gaussian line shape of a rail-joint harmonic, as a fraction of its spatial
 frequency: joints are not exactly 39 ft apart, so the lines have a finite width; the value is an estimate."""
 
+HARMONIC_SPAN = 40.0
+"""Half-width of the evaluated part of a harmonic peak, in line widths: exp(-40^2/2) is far below the smallest
+double (exp underflows to zero below -745.1), so the peak is exactly zero outside it."""
+
 ERRI_HALF_CONTACT_SPACING_M = 0.75
 """b of the ERRI cross-level formula (half the distance between the rail contact points) [m]."""
 
@@ -133,8 +137,11 @@ def bilinear_psd(n_cyc_per_m: np.ndarray, coefficient: float, exponent_long: flo
     """
     lam_ft = 1.0 / (np.asarray(n_cyc_per_m, dtype=float) * FOOT_M)
     lb = breakpoint_m / FOOT_M
-    p = np.where(lam_ft >= lb, coefficient * lam_ft**exponent_long,
-                 coefficient * lb ** (exponent_long - exponent_short) * lam_ft**exponent_short)
+    long = lam_ft >= lb
+    p = np.empty_like(lam_ft)
+    # each branch evaluated only where it applies (the powers are the costly part)
+    p[long] = coefficient * lam_ft[long] ** exponent_long
+    p[~long] = coefficient * lb ** (exponent_long - exponent_short) * lam_ft[~long] ** exponent_short
     return psd_to_si(p, "in^2/(cycle/ft)")
 
 
@@ -144,14 +151,19 @@ def harmonic_psd(n_cyc_per_m: np.ndarray, rms_m: tuple[float, ...], rail_length_
     .. math:: S(n) = \\sum_k \\frac{\\sigma_k^2}{\\sqrt{2\\pi}\\,s_k}
               \\exp\\left(-\\frac{(n - k/L)^2}{2 s_k^2}\\right), \\qquad s_k = 0.02\\,k/L
 
-    Each peak integrates to :math:`\\sigma_k^2`.
+    Each peak integrates to :math:`\\sigma_k^2`. A peak is evaluated only within
+    :data:`HARMONIC_SPAN` line widths of its centre: beyond that the exponential underflows to exactly zero, so
+    the result is the same as evaluating it everywhere.
     """
     n = np.asarray(n_cyc_per_m, dtype=float)
     out = np.zeros_like(n)
     for k, sigma in enumerate(rms_m, start=1):
         centre = k / rail_length_m
         s = HARMONIC_RELATIVE_WIDTH * centre
-        out = out + sigma**2 / (math.sqrt(2 * math.pi) * s) * np.exp(-0.5 * ((n - centre) / s) ** 2)
+        near = np.flatnonzero((n >= centre - HARMONIC_SPAN * s) & (n <= centre + HARMONIC_SPAN * s))
+        x = np.take(n, near)
+        peak = sigma**2 / (math.sqrt(2 * math.pi) * s) * np.exp(-0.5 * ((x - centre) / s) ** 2)
+        np.put(out, near, np.take(out, near) + peak)
     return out
 
 
