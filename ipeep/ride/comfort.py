@@ -28,6 +28,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -66,6 +67,8 @@ EN12299_WINDOW_S = 5.0
 """EN 12299 evaluates the 95th percentile of 5-s rms values."""
 Z95 = 1.6448536269514722
 """Standard normal 95th percentile."""
+ISO_WEIGHTINGS = ("Wk", "Wd", "Wb", "Wf")
+"""The ISO 2631-1 / EN 12299 weightings a ride result uses (Wk, Wf vertical; Wd lateral; Wb in N_MV)."""
 
 
 # ---------------------------------------------------------------------------------------------- indices
@@ -326,12 +329,51 @@ class VehicleTransfer:
     """Magnitudes of the ISO weightings ``'Wk'``, ``'Wd'``, ``'Wb'``, ``'Wf'`` on the grid (speed independent)."""
 
 
+@dataclass(frozen=True)
+class _Grid:
+    """What every evaluation on one frequency grid shares, whatever the vehicle and speed (read-only arrays)."""
+
+    trapezoid: np.ndarray
+    weightings: dict[str, np.ndarray]
+
+
+@functools.lru_cache(maxsize=8)
+def _grid_of(key: bytes) -> _Grid:
+    f = np.frombuffer(key)
+    arrays = [trapezoid_weights(f), *(frequency_weighting(f, name) for name in ISO_WEIGHTINGS)]
+    for a in arrays:
+        a.flags.writeable = False
+    return _Grid(arrays[0], dict(zip(ISO_WEIGHTINGS, arrays[1:], strict=True)))
+
+
+def _grid(frequency_hz: np.ndarray) -> _Grid:
+    """The trapezoid weights and ISO weightings of a grid, computed once per grid (the last few are kept)."""
+    return _grid_of(np.ascontiguousarray(frequency_hz, dtype=float).tobytes())
+
+
 def vehicle_transfer(params: RideParams, frequency_hz: np.ndarray) -> VehicleTransfer:
-    """Solve both 7-DOF models for all frequencies (one batched solve each)."""
+    """Solve both 7-DOF models for all frequencies (one batched solve each).
+
+    Parameters
+    ----------
+    params : RideParams
+        The vehicle's ride parameters.
+    frequency_hz : numpy.ndarray
+        Analysis grid [Hz], shape (n_freq,).
+
+    Returns
+    -------
+    VehicleTransfer
+        The receptances :math:`X(\\omega) = A(\\omega)^{-1} F(\\omega)` of both models and the grid's ISO
+        weightings (computed once per grid and shared, read-only).
+
+    References
+    ----------
+    Report appendix D.2 (figures D-1, D-2).
+    """
     vs, ls = vertical_system(params), lateral_system(params)
-    weightings = {name: frequency_weighting(frequency_hz, name) for name in ("Wk", "Wd", "Wb", "Wf")}
     return VehicleTransfer(params, frequency_hz, vs, ls, vs.receptance(frequency_hz), ls.receptance(frequency_hz),
-                           weightings)
+                           dict(_grid(frequency_hz).weightings))
 
 
 def acceleration_transfer(tr: VehicleTransfer, speed_m_per_s: float | np.ndarray, x_m: float, y_m: float,
@@ -400,9 +442,10 @@ def point_receptances(tr: VehicleTransfer, points: Sequence[tuple[float, float, 
     def at_points(receptance: np.ndarray, rows: list[np.ndarray]) -> np.ndarray:
         # (n_point, n_freq, n_input): the sum over the DOFs, in numpy's own loops (a threaded BLAS call on
         # operands this small costs more than it saves on a busy machine)
+        # (DOFs no point moves with, e.g. the trucks', are skipped: they would add zeros)
         weights = np.array(rows)
         out = np.zeros((n_point, n_freq, receptance.shape[2]), dtype=complex)
-        for d in range(receptance.shape[1]):
+        for d in np.flatnonzero(np.any(weights != 0, axis=0)):
             out += weights[:, d, None, None] * receptance[None, :, d, :]
         return out
 
@@ -424,19 +467,29 @@ def _combine(front_rear: np.ndarray, e: np.ndarray) -> np.ndarray:
     return front_rear[..., 0] * e[..., 0] + front_rear[..., 1] * e[..., 1]
 
 
-def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray]) \
-        -> tuple[np.ndarray, np.ndarray]:
-    """Vertical and lateral acceleration PSDs (n_point, n_freq) [(m/s^2)^2/Hz] at one speed: the mean-square
-    sum over the track components (no cross spectra, report D.2).
+def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray]) -> np.ndarray:
+    """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at every speed: the mean-square sum over the track
+    components (no cross spectra, report D.2).
 
     .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f)
+
+    ``e`` holds the truck input factors (n_speed, n_freq, 2) and ``inputs`` the temporal track PSDs
+    (n_speed, n_freq); the result is (2, n_speed, n_point, n_freq), vertical then lateral.
     """
-    sv = np.abs(_combine(rec.vertical, e)) ** 2 * inputs["surface"]
-    sl = 0.0
-    for c in ("alignment", "cross_level"):
-        sv = sv + rec.vertical_per_roll**2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])
-        sl = sl + np.abs(_combine(rec.lateral[c], e)) ** 2 * inputs[c]
-    return sv, sl
+    e_points = e[:, None]
+    n_speed, (n_point, n_freq) = e.shape[0], rec.vertical_per_roll.shape
+    out = np.empty((2, n_speed, n_point, n_freq))
+    sv, sl = out
+    np.multiply(np.abs(_combine(rec.vertical[None], e_points)) ** 2, inputs["surface"][:, None], out=sv)
+    roll2 = rec.vertical_per_roll**2
+    for k, c in enumerate(("alignment", "cross_level")):
+        sv += roll2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])[:, None]
+        sensed = np.abs(_combine(rec.lateral[c][None], e_points)) ** 2 * inputs[c][:, None]
+        if k == 0:
+            sl[...] = sensed
+        else:
+            sl += sensed
+    return out
 
 
 def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: float) -> dict[str, tuple]:
@@ -460,21 +513,22 @@ def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_
             raise InputError(f"speed must be positive and finite, got {speed!r} m/s", field="speed")
     v = np.array(speeds_m_per_s, dtype=float)
     f, p = tr.frequency_hz, tr.params
+    grid = _grid(f)
     inputs = {c: spectrum.temporal_psd(c, f, v) for c in ("surface", "alignment", "cross_level")}
     coords = _position_coordinates(p, seat_x_m, seat_offset_m)
     e = truck_input_factors(f, v, p.truck_centres_m, p.truck_wheelbase_m)
     rec = point_receptances(tr, [coords[pos] for pos in positions])
-    shape = (v.size, len(positions), f.size)
-    sv, sl = np.empty(shape), np.empty(shape)
-    # the complex products one speed at a time, so that the (position, frequency) arrays stay in cache
-    for i in range(v.size):
-        sv[i], sl[i] = _response_psds(rec, e[i], {c: value[i] for c, value in inputs.items()})
+    # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency)
+    responses = _response_psds(rec, e, inputs)
+    sv, sl = responses
     g2 = G0_M_PER_S2**2
-    psd_v, psd_l = sv / g2, sl / g2
-    bv, bl = np.sqrt(band_mean_squares(f, psd_v, bands)), np.sqrt(band_mean_squares(f, psd_l, bands))
-    w, trapezoid = tr.weightings, trapezoid_weights(f)
+    psds = responses / g2
+    psd_v, psd_l = psds
+    bv, bl = np.sqrt(band_mean_squares(f, psds, bands))
+    w, trapezoid = grid.weightings, grid.trapezoid
+    rms_v, rms_l = np.sqrt(responses @ trapezoid / g2)
     per_speed = {
-        "rms_vertical_g": np.sqrt(sv @ trapezoid / g2), "rms_lateral_g": np.sqrt(sl @ trapezoid / g2),
+        "rms_vertical_g": rms_v, "rms_lateral_g": rms_l,
         "awk_vertical_m_per_s2": weighted_rms(f, sv, w["Wk"]), "awd_lateral_m_per_s2": weighted_rms(f, sl, w["Wd"]),
         "awf_vertical_m_per_s2": weighted_rms(f, sv, w["Wf"]),
         "n_mv": mean_comfort_nmv(p95_of_short_rms(f, sl, w["Wd"]), p95_of_short_rms(f, sv, w["Wb"])),
