@@ -81,7 +81,23 @@ class LinearSystem:
     def receptance(self, frequency_hz: np.ndarray) -> np.ndarray:
         """DOF displacements per unit track input, shape (n_freq, n_dof, n_input), complex.
 
-        .. math:: X(\\omega) = A(\\omega)^{-1} F(\\omega)
+        .. math:: X(\\omega) = A(\\omega)^{-1} F(\\omega), \\qquad
+                  A = -\\omega^2 M + K_g + \\sum_e Z_e(\\omega)\\, a_e a_e^T, \\qquad
+                  F = \\sum_e Z_e(\\omega)\\, a_e b_e^T
+
+        Parameters
+        ----------
+        frequency_hz : numpy.ndarray
+            Frequencies [Hz], 1-D, non-negative.
+
+        Returns
+        -------
+        numpy.ndarray
+            Receptances [m/m, rad/m], one batched LAPACK solve over all frequencies.
+
+        References
+        ----------
+        Report appendix D.2 (the Laplace-transformed equations solved by matrix inversion).
         """
         f = np.asarray(frequency_hz, dtype=float)
         if f.ndim != 1 or np.any(~np.isfinite(f)) or np.any(f < 0):
@@ -99,9 +115,13 @@ class LinearSystem:
             dynamic[(rows[:, None] * nd + rows[None, :]).ravel()] += z * np.outer(e.a[rows], e.a[rows]).reshape(-1, 1)
             if cols.size:
                 rhs[(rows[:, None] * ni + cols[None, :]).ravel()] += z * np.outer(e.a[rows], e.b[cols]).reshape(-1, 1)
-        lhs = -(omega**2)[None, :] * self.mass.reshape(-1, 1) + self.gravity_stiffness.reshape(-1, 1) + dynamic
+        # the inertia and gravity terms -omega^2 M + K_g, on the entries where they are not zero (adding zero
+        # elsewhere changes nothing)
+        mass, gravity = self.mass.ravel(), self.gravity_stiffness.ravel()
+        at = np.flatnonzero((mass != 0) | (gravity != 0))
+        dynamic[at] += -(omega**2)[None, :] * mass[at, None] + gravity[at, None]
         # contiguous (n_freq, n, n) stacks: LAPACK's batched loop copies strided operands slowly
-        return np.linalg.solve(np.ascontiguousarray(lhs.reshape(nd, nd, f.size).transpose(2, 0, 1)),
+        return np.linalg.solve(np.ascontiguousarray(dynamic.reshape(nd, nd, f.size).transpose(2, 0, 1)),
                                np.ascontiguousarray(rhs.reshape(nd, ni, f.size).transpose(2, 0, 1)))
 
 
