@@ -3,9 +3,11 @@
 Run: ``python benchmarks/ride_speed.py [--repeat N]``. The vehicle is the bundled Metroliner (its estimated
 suspension, transformer and bending mode make both models full 7-DOF systems). Prints the best (minimum over
 ``--repeat`` runs) wall-clock and CPU time of the transfer-function solve, of :func:`ride_sweep` over 20 speeds
-(solve + PSDs, bands and indices at four positions, all speeds batched) and of 20 separate
-:func:`ride_quality` calls, with the machine's load average: on a shared machine the CPU time is the figure
-to compare with the target, the wall time rises with the load.
+(solve + PSDs, bands and indices at four positions, all speeds batched), of one vehicle as the review rates it
+(:func:`ride_sweep` at its typical and top speed on the default grid, then ``to_dict``: the review under
+uncertainty does this for each of the 14 passenger vehicle types of the NEC study in every draw) and of 20
+separate :func:`ride_quality` calls, with the machine's load average: on a shared machine the CPU time is the
+figure to compare with the target, the wall time rises with the load.
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ def main() -> None:
     load_before = os.getloadavg()[0]
     solve = best_of(lambda: vehicle_transfer(params, f), args.repeat)
     sweep = best_of(lambda: ride_sweep(vehicle, speeds, "nec-1975", frequencies_hz=f), args.repeat)
+    review = best_of(lambda: [r.to_dict(spectra=False) for r in ride_sweep(vehicle, speeds[4:6])], args.repeat)
     separate = best_of(lambda: [ride_quality(vehicle, v, "nec-1975", frequencies_hz=f) for v in speeds],
                        max(1, args.repeat // 5))
     print(f"ride model, {vehicle.name}: 2,000 frequencies, 20 speeds, both 7-DOF models, 4 positions")
@@ -57,6 +60,7 @@ def main() -> None:
     print(f"  batched solve of both models (once):        {solve[0] * 1e3:8.1f}   {solve[1] * 1e3:8.1f}")
     print(f"  ride_sweep, 20 speeds (solve + indices):    {sweep[0] * 1e3:8.1f}   {sweep[1] * 1e3:8.1f}"
           f"   target <= {TARGET_SWEEP_S * 1e3:.0f} ms: CPU {sweep[1] / TARGET_SWEEP_S:.2f} x target")
+    print(f"  one vehicle of a review, 2 speeds:          {review[0] * 1e3:8.1f}   {review[1] * 1e3:8.1f}")
     print(f"  20 separate ride_quality calls:             {separate[0] * 1e3:8.1f}   {separate[1] * 1e3:8.1f}")
 
 

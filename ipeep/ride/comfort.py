@@ -467,29 +467,25 @@ def _combine(front_rear: np.ndarray, e: np.ndarray) -> np.ndarray:
     return front_rear[..., 0] * e[..., 0] + front_rear[..., 1] * e[..., 1]
 
 
-def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray]) -> np.ndarray:
-    """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at every speed: the mean-square sum over the track
+def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
+    """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at one speed: the mean-square sum over the track
     components (no cross spectra, report D.2).
 
     .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f)
 
-    ``e`` holds the truck input factors (n_speed, n_freq, 2) and ``inputs`` the temporal track PSDs
-    (n_speed, n_freq); the result is (2, n_speed, n_point, n_freq), vertical then lateral.
+    ``e`` holds the truck input factors (n_freq, 2) and ``inputs`` the temporal track PSDs (n_freq,) at the
+    speed; the PSDs are written to ``out`` (2, n_point, n_freq), vertical then lateral.
     """
-    e_points = e[:, None]
-    n_speed, (n_point, n_freq) = e.shape[0], rec.vertical_per_roll.shape
-    out = np.empty((2, n_speed, n_point, n_freq))
     sv, sl = out
-    np.multiply(np.abs(_combine(rec.vertical[None], e_points)) ** 2, inputs["surface"][:, None], out=sv)
+    np.multiply(np.abs(_combine(rec.vertical, e)) ** 2, inputs["surface"], out=sv)
     roll2 = rec.vertical_per_roll**2
     for k, c in enumerate(("alignment", "cross_level")):
-        sv += roll2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])[:, None]
-        sensed = np.abs(_combine(rec.lateral[c][None], e_points)) ** 2 * inputs[c][:, None]
+        sv += roll2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])
+        sensed = np.abs(_combine(rec.lateral[c], e)) ** 2 * inputs[c]
         if k == 0:
             sl[...] = sensed
         else:
             sl += sensed
-    return out
 
 
 def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: float) -> dict[str, tuple]:
@@ -518,13 +514,18 @@ def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_
     coords = _position_coordinates(p, seat_x_m, seat_offset_m)
     e = truck_input_factors(f, v, p.truck_centres_m, p.truck_wheelbase_m)
     rec = point_receptances(tr, [coords[pos] for pos in positions])
-    # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency)
-    responses = _response_psds(rec, e, inputs)
-    sv, sl = responses
+    # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency); the spectra
+    # and band mean squares one speed at a time, so that the (position, frequency) arrays stay in cache
     g2 = G0_M_PER_S2**2
-    psds = responses / g2
+    responses, psds = np.empty((2, 2, v.size, len(positions), f.size))
+    band_ms = np.empty((2, v.size, len(positions), bands.centre_hz.size))
+    for i in range(v.size):
+        _response_psds(rec, e[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
+        np.divide(responses[:, i], g2, out=psds[:, i])
+        band_ms[:, i] = band_mean_squares(f, psds[:, i], bands)
+    sv, sl = responses
     psd_v, psd_l = psds
-    bv, bl = np.sqrt(band_mean_squares(f, psds, bands))
+    bv, bl = np.sqrt(band_ms)
     w, trapezoid = grid.weightings, grid.trapezoid
     rms_v, rms_l = np.sqrt(responses @ trapezoid / g2)
     per_speed = {

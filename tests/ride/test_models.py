@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 
 from ipeep.errors import InputError
-from ipeep.ride.comfort import ride_quality
+from ipeep.ride.comfort import ride_quality, ride_sweep, vehicle_transfer
 from ipeep.ride.lateral import lateral_system
 from ipeep.ride.params import ride_params_from_model
 from ipeep.ride.system import Element, LinearSystem, truck_input_factors
 from ipeep.ride.track import BilinearComponent, TrackSpectrum, get_spectrum
 from ipeep.ride.vertical import bending_shape, vertical_system
+from ipeep.ride.weighting import frequency_weighting
 from ipeep.units import MPH_M_PER_S
 from tests.ride.vehicles import metroliner
 
@@ -31,6 +32,19 @@ def test_single_dof_against_analytic_transfer_function():
     w = 2 * np.pi * f
     analytic = (k + 1j * w * c) / (k - w**2 * m + 1j * w * c)
     assert np.allclose(system.receptance(f)[:, 0, 0], analytic, rtol=1e-12)
+
+
+def test_receptance_equals_a_dense_solve_frequency_by_frequency(params):
+    # A = -w^2 M + K_g + sum_e Z_e a_e a_e^T and F = sum_e Z_e a_e b_e^T built whole at each frequency
+    f = np.array([0.0, 0.7, 1.3, 9.0, 45.0])
+    for system in (vertical_system(params), lateral_system(params)):
+        got = system.receptance(f)
+        for i, w in enumerate(2 * np.pi * f):
+            z = [e.impedance(np.array([w]))[0] for e in system.elements]
+            a = -(w**2) * system.mass + system.gravity_stiffness + sum(
+                zi * np.outer(e.a, e.a) for zi, e in zip(z, system.elements, strict=True))
+            rhs = sum(zi * np.outer(e.a, e.b) for zi, e in zip(z, system.elements, strict=True))
+            assert np.allclose(got[i], np.linalg.solve(a, rhs), rtol=1e-12, atol=0.0)
 
 
 def test_series_impedance_is_the_sum_of_compliances():
@@ -142,6 +156,23 @@ def test_responses_scale_with_track_amplitude():
         assert np.allclose(b.band_rms_vertical_g, 3 * a.band_rms_vertical_g, rtol=1e-10)
         assert b.awk_vertical_m_per_s2 == pytest.approx(3 * a.awk_vertical_m_per_s2, rel=1e-10)
         assert b.wz_vertical_report == pytest.approx(3**0.3 * a.wz_vertical_report, rel=1e-10)
+
+
+def test_a_sweep_equals_its_speeds_one_at_a_time():
+    # all speeds are evaluated as one array: each result is the single-speed result, bit for bit
+    vehicle, f = metroliner(), np.geomspace(0.4, 100.0, 300)
+    speeds = [40 * MPH_M_PER_S, 90 * MPH_M_PER_S, 125 * MPH_M_PER_S]
+    swept = ride_sweep(vehicle, speeds, "fra-class-5", frequencies_hz=f)
+    for speed, result in zip(speeds, swept, strict=True):
+        assert result.to_dict() == ride_quality(vehicle, speed, "fra-class-5", frequencies_hz=f).to_dict()
+
+
+def test_transfers_on_one_grid_share_its_read_only_weightings(params):
+    f = np.geomspace(0.4, 100.0, 300)
+    first, second = vehicle_transfer(params, f), vehicle_transfer(params.replace(carbody_mass_kg=4e4), f.copy())
+    for name, w in first.weightings.items():
+        assert w is second.weightings[name] and not w.flags.writeable
+        assert np.array_equal(w, frequency_weighting(f, name))
 
 
 def test_seat_off_centreline_adds_roll_to_vertical():

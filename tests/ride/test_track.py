@@ -102,6 +102,18 @@ def test_bilinear_form_and_harmonics():
     assert total == pytest.approx(0.002**2 + 0.001**2, rel=1e-6)
 
 
+def test_harmonic_peaks_are_their_formula_everywhere():
+    # each peak is evaluated only near its centre: the sum equals the formula evaluated at every point, exactly,
+    # on an (n_speed, n_freq) grid reaching far into the tails, and for a scalar
+    rail, rms = 39 * FOOT_M, (0.002, 0.001, 0.0005)
+    n = np.geomspace(0.4, 100.0, 900)[None, :] / np.array([15.0, 40.0, 70.0])[:, None]
+    centres = [k / rail for k in range(1, len(rms) + 1)]
+    full = sum(sigma**2 / (math.sqrt(2 * math.pi) * (0.02 * c)) * np.exp(-0.5 * ((n - c) / (0.02 * c)) ** 2)
+               for c, sigma in zip(centres, rms, strict=True))
+    assert np.array_equal(harmonic_psd(n, rms, rail), full)
+    assert float(harmonic_psd(1 / rail, rms, rail)) == pytest.approx(0.002**2 / (math.sqrt(2 * math.pi) * 0.02 / rail))
+
+
 def test_nec_set_has_the_four_39_ft_harmonics():
     nec = SPECTRA["nec-1975"]
     rail = 39 * FOOT_M
