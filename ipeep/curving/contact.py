@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import brentq
@@ -172,8 +173,10 @@ class ContactPatch:
         return asdict(self)
 
 
+@lru_cache(maxsize=256)
 def _eccentricity_squared(curvature_ratio: float) -> float:
-    """Squared eccentricity :math:`e^2 = 1 - (b/a)^2` of the ellipse for a ratio B/A >= 1 of relative curvatures."""
+    """Squared eccentricity :math:`e^2 = 1 - (b/a)^2` of the ellipse for a ratio B/A >= 1 of relative curvatures
+    (a root search, kept for the wheel and rail profiles met again: the ratio does not depend on the load)."""
     if curvature_ratio - 1.0 < 1e-12:
         return 0.0
 

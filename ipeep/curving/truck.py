@@ -41,13 +41,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
-from itertools import product
+from functools import lru_cache
+from itertools import count
 from typing import Any, Literal
 
 import numpy as np
 
 from ipeep.curves.carbody import active_tilt_angle
-from ipeep.curves.unbalance import unbalance_at_speed
+from ipeep.curving import equilibrium as eq
 from ipeep.curving.contact import hertz_contact
 from ipeep.errors import ConvergenceError, InputError
 from ipeep.units import FOOT_M, G0_M_PER_S2, INCH_M, LBF_N
@@ -59,17 +60,6 @@ WHEELS = ("front_outer", "front_inner", "rear_outer", "rear_inner")
 WIND_PRESSURE_PA = 15.0 * LBF_N / FOOT_M ** 2
 """The report's side wind load, 15 psf (77 mi/h), sec. 2.5."""
 MAX_ADHESION_ITERATIONS = 200
-ADHESION_TOLERANCE = 1e-8
-"""Relative change of the creep scale factors at which the adhesion iteration stops."""
-_FLANGE_ORDER = tuple(product((0, 1, -1), repeat=2))
-_FLANGE_CONFIGS = np.array(_FLANGE_ORDER, dtype=int)
-# index arrays, built once (a list index is converted to an array at every use)
-_AXLE_X = np.array([X1, X2], dtype=np.intp)
-_AXLE_PSI = np.array([PSI1, PSI2], dtype=np.intp)
-_WHEEL_X = np.array([X1, X1, X2, X2], dtype=np.intp)
-_WHEEL_PSI = np.array([PSI1, PSI1, PSI2, PSI2], dtype=np.intp)
-_OUTER_MINUS = np.array([-1.0, 1.0, -1.0, 1.0])
-_OUTER = np.array([True, False, True, False])
 
 
 @dataclass(frozen=True)
@@ -401,7 +391,7 @@ def body_loads(params: TruckParams, radius_m: float, superelevation_m: float, sp
         if p.roll_centre_height_m is None:
             active_roll_rad = 0.0
         else:
-            unbalance = unbalance_at_speed(radius_m, superelevation_m, speed_m_per_s, p.gauge)
+            unbalance = eq.unbalance(eq.SCALAR, radius_m, superelevation_m, speed_m_per_s, p.gauge)
             active_roll_rad = float(active_tilt_angle(unbalance / p.gauge, p.tilt_compensation, p.max_tilt_rad))
     if p.roll_centre_height_m is None and active_roll_rad != 0.0:
         raise InputError("an active roll angle needs a tilt roll centre height", field="active_roll")
@@ -557,22 +547,6 @@ class CurvingResult:
             "adhesion_limit": self.adhesion_limit, "notes": list(self.notes),
         }
 
-
-@dataclass(frozen=True)
-class _Equilibrium:
-    """Solutions of a batch of steady-state problems (arrays over the batch, axis 0)."""
-
-    q: np.ndarray  # (n, 7)
-    config: np.ndarray  # (n, 2) flanging configuration per axle
-    scale: np.ndarray  # (n, 4) creep scale factors
-    creep_x: np.ndarray  # (n, 4)
-    creep_y: np.ndarray  # (n, 4)
-    iterations: np.ndarray  # (n,)
-    residual: np.ndarray  # (n,) largest relative residual
-    stiff_w: np.ndarray  # (n, 2) axle loads of the gravitational stiffness
-    failure: tuple[str | None, ...]  # why a problem has no solution, else None
-
-
 @dataclass(frozen=True)
 class CurvingBatch:
     """Equilibria of many curves and speeds for one truck: the outputs of :class:`CurvingResult` as arrays.
@@ -615,6 +589,31 @@ class CurvingBatch:
         return self.lateral_creep_n + self.flange_n + self.gravitational_n
 
 
+_NO_CONFIGURATION = ("no flanging configuration is physically consistent (singular truck equations or inconsistent "
+                     "contact); check the stiffnesses and the flange clearance")
+_TRIALS = {first: (first, *(k for k in eq.FLANGE_ORDER if k != first)) for first in eq.FLANGE_ORDER}
+"""The flanging configurations in the order a problem tries them, after its previous step's."""
+SCALAR_BATCH_SIZE = 24
+"""Batches up to this many problems are solved one problem at a time on floats (:meth:`TruckModel.solve`'s path),
+larger ones on numpy columns: both execute the formulas of :mod:`ipeep.curving.equilibrium` and agree bit for
+bit; a numpy call costs about as much as 30 float operations, so numpy pays only for a batch of a few dozen."""
+
+
+def _unsettled(radius_m: float, speed_m_per_s: float, scale) -> str:
+    return (f"the adhesion limit iteration did not settle in {MAX_ADHESION_ITERATIONS} steps (R = {radius_m:g} m, "
+            f"V = {speed_m_per_s:g} m/s): creep scale factors {[round(float(s), 6) for s in scale]}")
+
+
+_LOAD_COLUMNS = ("truck_load", "truck_lateral_n", "carbody_lateral_n", "wind_n", "buff_lateral_n",
+                 "wheelset_lateral_n")
+"""The :class:`BodyLoads` entering the equations, in the order of :func:`ipeep.curving.equilibrium.problem`."""
+
+
+def _take(p: eq.Problem, index: np.ndarray) -> eq.Problem:
+    """The problems ``index`` of a batch."""
+    return eq.Problem(*(tuple(x[index] for x in v) if isinstance(v, tuple) else v[index] for v in p))
+
+
 class TruckModel:
     """The assembled model of one truck (leading or trailing) for repeated steady-state solutions."""
 
@@ -629,32 +628,78 @@ class TruckModel:
         self.nominal_patch = hertz_contact(p.wheel_radius_m, p.rail_crown_radius_m, nominal, p.youngs_modulus_pa,
                                            p.poisson_ratio)
         self.nominal_wheel_load_n = nominal
+        patch = self.nominal_patch
+        self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,
+                                      patch.f22_n, patch.f23_nm, nominal)
 
     def creep_coefficients(self, wheel_loads_n: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Reduced Kalker coefficients (f11, f22, f23) at each wheel load; zero for an unloaded wheel.
 
         The ellipse shape does not depend on the load and its axes scale with :math:`N^{1/3}`, so
-        :math:`f_{11}, f_{22} \\propto N^{2/3}` and :math:`f_{23} \\propto N`.
+        :math:`f_{11}, f_{22} \\propto N^{2/3}` and :math:`f_{23} \\propto N` (the coefficients of
+        :func:`ipeep.curving.equilibrium.problem`).
         """
         ratio = np.clip(np.asarray(wheel_loads_n, dtype=float), 0.0, None) / self.nominal_wheel_load_n
-        scale = self.params.creep_reduction
-        patch = self.nominal_patch
-        s23 = ratio
+        c = self.constants
         s2 = np.cbrt(ratio) ** 2
-        return scale * patch.f11_n * s2, scale * patch.f22_n * s2, scale * patch.f23_nm * s23
+        return c.f11 * s2, c.f22 * s2, c.f23 * ratio
 
     def solve(self, radius_m: float, superelevation_m: float, speed_m_per_s: float, *,
               wind_pressure_pa: float = 0.0, buff_force_n: float = 0.0, active_roll_rad: float | None = None,
               yaw_torque_nm: float = 0.0, adhesion_limit: Literal["axle", "wheel", "both"] = "both",
               gravitational_stiffness: bool = True) -> CurvingResult:
-        """Equilibrium of the truck; see :func:`solve_truck`."""
-        result = self.solve_many([radius_m], [superelevation_m], [speed_m_per_s], wind_pressure_pa=wind_pressure_pa,
-                                 buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
-                                 yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
-                                 gravitational_stiffness=gravitational_stiffness)[0]
-        if isinstance(result, ConvergenceError):
-            raise result
-        return result
+        """Equilibrium of the truck; see :func:`solve_truck`.
+
+        The problem is solved on Python floats (no numpy call in the iteration), with the formulas
+        :meth:`solve_batch` applies to its columns.
+        """
+        _check_adhesion_limit(adhesion_limit)
+        radius, cant, speed = float(radius_m), float(superelevation_m), float(speed_m_per_s)
+        loads = body_loads(self.params, radius, cant, speed, wind_pressure_pa=wind_pressure_pa,
+                           buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
+        c = self.constants
+        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, *(getattr(loads, name) for name in _LOAD_COLUMNS), radius,
+                       yaw_torque_nm, gravitational_stiffness)
+        iterations, w, scale, config = self._iterate_one(p, adhesion_limit, radius, speed)
+        out = eq.outputs(eq.SCALAR, c, p, w, scale, config[0], config[1])
+        return CurvingResult(
+            radius_m=radius, superelevation_m=cant, speed_m_per_s=speed,
+            unbalance_m=eq.unbalance(eq.SCALAR, radius, cant, speed, self.params.gauge), leading=self.leading,
+            wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, displacements=out.displacements,
+            angle_of_attack_rad=(-w[1], -w[3]), flange_contact=config, loads=loads,
+            static_wheel_load_n=0.5 * self.params.static_axle_load_n, lateral_creep_n=out.lateral_creep,
+            longitudinal_creep_n=out.longitudinal_creep, flange_n=out.flange, gravitational_n=out.gravitational,
+            vertical_n=loads.wheel_normal_n, creep_scale=scale, f11_n=out.f11, f22_n=out.f22, f23_nm=p.f23,
+            suspension_forces=out.suspension_forces, residual_relative=out.residual, iterations=iterations,
+            adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale))
+
+    def _iterate_one(self, p: eq.Problem, adhesion_limit: str, radius: float, speed: float):
+        """The adhesion iteration of one problem: (iterations, wheelset displacements, scale factors, flanging)."""
+        c = self.constants
+        scale = previous = (1.0, 1.0, 1.0, 1.0)
+        config = (0, 0)
+        for iteration in count(1):
+            w, config = self._flanging_one(p, eq.creep_sums(p, scale), config)
+            creep_x, creep_y = eq.creepages(c, p, *w)
+            new = eq.adhesion_scale(eq.SCALAR, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
+            if eq.settled(new, scale):
+                return iteration, w, scale, config
+            if iteration >= MAX_ADHESION_ITERATIONS:
+                raise ConvergenceError(_unsettled(radius, speed, new))
+            previous, scale = scale, eq.next_scale(eq.SCALAR, iteration, previous, scale, new)
+
+    def _flanging_one(self, p: eq.Problem, sums: tuple, first: tuple[int, int]):
+        """The wheelset displacements of the first consistent flanging configuration: ``first`` (the previous
+        step's), then the others in :data:`~ipeep.curving.equilibrium.FLANGE_ORDER`."""
+        c = self.constants
+        for config in _TRIALS[first]:
+            try:
+                w = eq.solve_wheelsets(eq.SCALAR, c, p, sums, *config)
+            except ZeroDivisionError:  # singular equations: not a solution
+                continue
+            if eq.consistent(eq.SCALAR, c, w[0], w[2], *config):
+                return w, config
+        raise ConvergenceError(_NO_CONFIGURATION)
 
     def solve_many(self, radii_m, superelevations_m, speeds_m_per_s, *, wind_pressure_pa: float = 0.0,
                    buff_force_n: float = 0.0, active_roll_rad: float | None = None, yaw_torque_nm: float = 0.0,
@@ -673,23 +718,36 @@ class TruckModel:
         ----------
         Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
         """
-        batch = self.solve_batch(radii_m, superelevations_m, speeds_m_per_s, wind_pressure_pa=wind_pressure_pa,
-                                 buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
-                                 yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
-                                 gravitational_stiffness=gravitational_stiffness)
+        radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
+        options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
+                       yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
+                       gravitational_stiffness=gravitational_stiffness)
+        if radii.size <= SCALAR_BATCH_SIZE:
+            return [self._solve_or_error(r, e, v, options) for r, e, v in zip(radii.tolist(), cants.tolist(),
+                                                                               speeds.tolist(), strict=True)]
+        batch = self.solve_batch(radii, cants, speeds, **options)
         return [ConvergenceError(batch.failure[k]) if batch.failure[k] is not None
                 else self._result(batch, k, wind_pressure_pa, buff_force_n, adhesion_limit)
                 for k in range(len(batch.failure))]
+
+    def _solve_or_error(self, radius: float, cant: float, speed: float, options: dict) \
+            -> CurvingResult | ConvergenceError:
+        try:
+            return self.solve(radius, cant, speed, **options)
+        except ConvergenceError as exc:
+            return exc
 
     def solve_batch(self, radii_m, superelevations_m, speeds_m_per_s, *, wind_pressure_pa: float = 0.0,
                     buff_force_n: float = 0.0, active_roll_rad: float | None = None, yaw_torque_nm: float = 0.0,
                     adhesion_limit: Literal["axle", "wheel", "both"] = "both",
                     gravitational_stiffness: bool = True) -> CurvingBatch:
-        """Equilibria of many curves and speeds at once, the linear solves batched with numpy.
+        """Equilibria of many curves and speeds at once, the equations of all problems solved on numpy columns.
 
-        Each problem iterates exactly as :meth:`solve` does (its own adhesion iteration and flanging search);
-        the batch only shares the numpy calls, so a problem's result does not depend on the others. The wheel
-        forces follow from the solution as in :func:`solve_truck`:
+        Each problem iterates exactly as :meth:`solve` does (its own adhesion iteration and flanging search), with
+        the same formulas (:mod:`ipeep.curving.equilibrium`) applied to arrays, so a problem's result does not
+        depend on the others and equals its single solution bit for bit. A batch of up to
+        :data:`SCALAR_BATCH_SIZE` problems is solved one problem at a time. The wheel forces follow from the
+        solution as in :func:`solve_truck`:
 
         .. math:: L = f_{22}\\psi + K_r (x \\mp \\sigma) \\pm N\\left(\\lambda \\pm \\frac{W}{N_o + N_i}
                   \\frac{\\lambda x}{a_1}\\right), \\qquad
@@ -717,145 +775,116 @@ class TruckModel:
         ----------
         Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
         """
-        if adhesion_limit not in ("axle", "wheel", "both"):
-            raise InputError(f"adhesion_limit must be 'axle', 'wheel' or 'both', got {adhesion_limit!r}",
-                             field="adhesion_limit")
-        radii = np.atleast_1d(np.asarray(radii_m, dtype=float))
-        cants = np.atleast_1d(np.asarray(superelevations_m, dtype=float))
-        speeds = np.atleast_1d(np.asarray(speeds_m_per_s, dtype=float))
-        if not radii.shape == cants.shape == speeds.shape or radii.ndim != 1:
-            raise InputError("radii, superelevations and speeds must be 1-D arrays of equal length", field="radius")
-        p = self.params
-        loads = tuple(body_loads(p, float(r), float(e), float(v), wind_pressure_pa=wind_pressure_pa,
-                                 buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
-                      for r, e, v in zip(radii, cants, speeds, strict=True))
+        _check_adhesion_limit(adhesion_limit)
+        radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
+        options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
+                       yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
+                       gravitational_stiffness=gravitational_stiffness)
+        if radii.size <= SCALAR_BATCH_SIZE:
+            solved = [self._solve_or_error(r, e, v, options)
+                      for r, e, v in zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True)]
+            # an unsolved problem's last iterate is not kept by :meth:`solve`: then the columns give the batch
+            if not any(isinstance(s, ConvergenceError) for s in solved):
+                return _stacked(solved)
+        return self._solve_columns(radii, cants, speeds, **options)
+
+    def _solve_columns(self, radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, *, wind_pressure_pa: float,
+                       buff_force_n: float, active_roll_rad: float | None, yaw_torque_nm: float, adhesion_limit: str,
+                       gravitational_stiffness: bool) -> CurvingBatch:
+        """:meth:`solve_batch` on numpy columns, one entry per problem."""
+        p, c = self.params, self.constants
+        loads = tuple(body_loads(p, r, e, v, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
+                                 active_roll_rad=active_roll_rad)
+                      for r, e, v in zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
         normal = np.array([ld.wheel_normal_n for ld in loads], dtype=float).reshape(len(loads), 4)
-        f11, f22, f23 = self.creep_coefficients(normal)
-        eq = self._equilibrium(loads, normal, f11, f22, radii, speeds, yaw_torque_nm, adhesion_limit,
-                               gravitational_stiffness)
-        a1, lam, kr, sigma = p.half_gauge_m, p.conicity, p.rail_lateral_stiffness_n_per_m, p.flange_clearance_m
-        q, scale = eq.q, eq.scale
-        # forces of the wheel on the rail, positive outward / forward (minus the rail-on-wheel forces)
-        roll = lam * q[:, _WHEEL_X] / a1
-        with np.errstate(divide="ignore", invalid="ignore"):
-            grav_stiff = np.repeat(eq.stiff_w / (normal[:, 0::2] + normal[:, 1::2]), 2, axis=1)
-        gravitational = np.where(_OUTER, normal * (lam + grav_stiff * roll), -normal * (lam - grav_stiff * roll))
-        x = q[:, _AXLE_X]
-        flange = np.zeros_like(normal)
-        flange[:, 0::2] = np.where(eq.config > 0, kr * (x - sigma), 0.0)
-        flange[:, 1::2] = np.where(eq.config < 0, kr * (x + sigma), 0.0)
-        # row by row (a matrix product's rounding would depend on the batch size)
-        springs = -((q[:, None, :] * self.suspension_matrix[None]).sum(axis=2)
-                    + self.suspension_curvature_load[None, :] / radii[:, None])
+        columns = (np.array([getattr(ld, name) for ld in loads], dtype=float) for name in _LOAD_COLUMNS)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            problem = eq.problem(eq.ARRAY, c, tuple(np.ascontiguousarray(normal.T)), *columns, radii, yaw_torque_nm,
+                                 gravitational_stiffness)
+            iterations, w, scale, config, failure = self._iterate_batch(problem, adhesion_limit, radii, speeds)
+            out = eq.outputs(eq.ARRAY, c, problem, w, scale, config[0], config[1])
         return CurvingBatch(
             radius_m=radii, superelevation_m=cants, speed_m_per_s=speeds,
-            unbalance_m=np.asarray(unbalance_at_speed(radii, cants, speeds, p.gauge), dtype=float), loads=loads,
-            displacements=q, flange_contact=eq.config, lateral_creep_n=f22 * scale * eq.creep_y,
-            longitudinal_creep_n=f11 * scale * eq.creep_x, flange_n=flange, gravitational_n=gravitational,
-            vertical_n=normal, creep_scale=scale, f11_n=f11 * scale, f22_n=f22 * scale, f23_nm=f23,
-            suspension_forces=springs, residual_relative=eq.residual, iterations=eq.iterations, failure=eq.failure,
-            static_wheel_load_n=0.5 * p.static_axle_load_n)
+            unbalance_m=eq.unbalance(eq.ARRAY, radii, cants, speeds, p.gauge), loads=loads,
+            displacements=np.column_stack(out.displacements), flange_contact=np.column_stack(config),
+            lateral_creep_n=np.column_stack(out.lateral_creep),
+            longitudinal_creep_n=np.column_stack(out.longitudinal_creep), flange_n=np.column_stack(out.flange),
+            gravitational_n=np.column_stack(out.gravitational), vertical_n=normal, creep_scale=np.column_stack(scale),
+            f11_n=np.column_stack(out.f11), f22_n=np.column_stack(out.f22), f23_nm=np.column_stack(problem.f23),
+            suspension_forces=np.column_stack(out.suspension_forces), residual_relative=out.residual,
+            iterations=iterations, failure=failure, static_wheel_load_n=0.5 * p.static_axle_load_n)
 
-    def _equilibrium(self, loads: tuple[BodyLoads, ...], normal: np.ndarray, f11: np.ndarray, f22: np.ndarray,
-                     radii: np.ndarray, speeds: np.ndarray, yaw_torque_nm: float, adhesion_limit: str,
-                     gravitational_stiffness: bool) -> _Equilibrium:
-        """The adhesion iteration over a batch (wheel loads ``normal`` and their unscaled creep coefficients given);
-        points leave the batch as they converge."""
-        p = self.params
-        n = len(loads)
-        a1, lam, r0 = p.half_gauge_m, p.conicity, p.wheel_radius_m
-        kr, sigma, mu = p.rail_lateral_stiffness_n_per_m, p.flange_clearance_m, p.friction_coefficient
-        curvature = 1.0 / radii
-        axle_w = normal[:, 0::2] + normal[:, 1::2]
-        transfer = normal[:, 0::2] - normal[:, 1::2]
-        stiff_w = axle_w if gravitational_stiffness else np.zeros((n, 2))
-        truck_load = np.array([ld.truck_load for ld in loads])
-        base = np.repeat(self.suspension_matrix[None], n, axis=0)
-        rhs_base = -self.suspension_curvature_load[None, :] * curvature[:, None]
-        rhs_base[:, XT] += truck_load + np.array([ld.truck_lateral_n for ld in loads])
-        rhs_base[:, PSIT] += -truck_load * p.centre_plate_offset_m + yaw_torque_nm
-        rhs_base[:, PHIT] += -0.5 * np.array([
-            ld.carbody_lateral_n * (p.carbody_cg_height_m - p.truck_frame_cg_height_m)
-            + ld.wind_n * (p.d4 - p.truck_frame_cg_height_m)
-            + 2.0 * ld.buff_lateral_n * (p.buff_height_m - p.truck_frame_cg_height_m) for ld in loads])
-        wheelset_lateral = np.array([ld.wheelset_lateral_n for ld in loads])
-        for axle, (xd, pd) in enumerate(((X1, PSI1), (X2, PSI2))):
-            base[:, xd, xd] += stiff_w[:, axle] * lam / a1
-            base[:, pd, pd] += -stiff_w[:, axle] * lam * a1
-            rhs_base[:, xd] += wheelset_lateral - transfer[:, axle] * lam
-        scale = np.ones((n, 4))
-        config = np.zeros((n, 2), dtype=int)
-        q, creep_x, creep_y = np.zeros((n, N_DOF)), np.zeros((n, 4)), np.zeros((n, 4))
-        matrix, rhs = base.copy(), rhs_base.copy()
+    def _iterate_batch(self, p: eq.Problem, adhesion_limit: str, radii: np.ndarray, speeds: np.ndarray):
+        """The adhesion iteration of a batch: problems leave it as they settle or fail."""
+        c = self.constants
+        n = len(radii)
+        w_out = [np.full(n, np.nan) for _ in range(4)]
+        scale_out = [np.ones(n) for _ in range(4)]
+        config_out = [np.zeros(n, dtype=int), np.zeros(n, dtype=int)]
         iterations = np.zeros(n, dtype=int)
         failure: list[str | None] = [None] * n
-        # the working set: the problems still iterating, compacted whenever some leave
-        idx = np.arange(n)
-        w_base, w_rhs, w_f11, w_f22, w_curv = base, rhs_base, f11, f22, curvature
-        w_normal, w_stiff, w_transfer = normal, stiff_w, transfer
-        w_scale, w_config = scale.copy(), config.copy()
-        w_prev = w_scale
-        for iteration in range(1, MAX_ADHESION_ITERATIONS + 1):
-            f11s, f22s = w_f11 * w_scale, w_f22 * w_scale
-            s11 = f11s[:, 0::2] + f11s[:, 1::2]
-            m, r = w_base.copy(), w_rhs.copy()
-            m[:, _AXLE_X, _AXLE_PSI] += f22s[:, 0::2] + f22s[:, 1::2]
-            m[:, _AXLE_PSI, _AXLE_X] += (-a1 * lam / r0) * s11
-            r[:, _AXLE_PSI] += (-a1 * a1) * s11 * w_curv[:, None]
-            qa, ca, ok = _solve_flanging(m, r, kr, sigma, w_config)
-            cx, cy = _creepages(qa, a1, lam, r0, w_curv)
-            new_scale = _adhesion_scale(w_f11, w_f22, cx, cy, w_normal, qa, lam, a1, mu, adhesion_limit, w_stiff,
-                                        w_transfer)
-            settled = (np.abs(new_scale - w_scale) <= 1e-12 + ADHESION_TOLERANCE * w_scale).all(axis=1)
-            going = ok & ~settled
-            last = iteration == MAX_ADHESION_ITERATIONS
+        idx = np.arange(n)  # the problems still iterating
+        ones = np.ones(n)
+        scale = previous = (ones, ones, ones, ones)
+        config = (np.zeros(n, dtype=int), np.zeros(n, dtype=int))
+        for iteration in count(1):
+            w, config, ok = self._flanging_batch(p, eq.creep_sums(p, scale), config)
+            creep_x, creep_y = eq.creepages(c, p, *w)
+            new = eq.adhesion_scale(eq.ARRAY, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
+            going = ok & ~eq.settled(new, scale)
+            last = iteration >= MAX_ADHESION_ITERATIONS
             leaving = ~going | last
             if leaving.any():
                 k = idx[leaving]
-                q[k], config[k], creep_x[k], creep_y[k] = qa[leaving], ca[leaving], cx[leaving], cy[leaving]
-                matrix[k], rhs[k], iterations[k], scale[k] = m[leaving], r[leaving], iteration, w_scale[leaving]
+                for out, value in zip((*w_out, *scale_out, *config_out), (*w, *scale, *config), strict=True):
+                    out[k] = value[leaving]
+                iterations[k] = iteration
                 for j in idx[~ok]:
-                    failure[j] = ("no flanging configuration is physically consistent (singular truck equations "
-                                  "or inconsistent contact); check the stiffnesses and the flange clearance")
+                    failure[j] = _NO_CONFIGURATION
                 if last:
-                    for j in idx[going]:
-                        failure[j] = (f"the adhesion limit iteration did not settle in {MAX_ADHESION_ITERATIONS} "
-                                      f"steps (R = {radii[j]:g} m, V = {speeds[j]:g} m/s): creep scale factors "
-                                      f"{np.round(new_scale[going][idx[going] == j][0], 6).tolist()}")
+                    for j, row in zip(idx[going], np.column_stack(new)[going], strict=True):
+                        failure[j] = _unsettled(radii[j], speeds[j], row)
                     break
                 if not going.any():
                     break
-                idx, ca, new_scale = idx[going], ca[going], new_scale[going]
-                w_scale, w_prev = w_scale[going], w_prev[going]
-                w_base, w_rhs, w_f11, w_f22, w_curv = (w_base[going], w_rhs[going], w_f11[going], w_f22[going],
-                                                       w_curv[going])
-                w_normal, w_stiff, w_transfer = w_normal[going], w_stiff[going], w_transfer[going]
-            w_config = ca
-            if iteration >= 20:
-                nxt = 0.5 * (w_scale + new_scale)
-            elif iteration % 3 == 0:
-                nxt = _aitken(w_prev, w_scale, new_scale)
-            else:
-                nxt = new_scale
-            w_prev, w_scale = w_scale, nxt
-        full, full_rhs = _with_flanges(matrix, rhs, kr, sigma, config)
-        residual = np.einsum("nij,nj->ni", full, q) - full_rhs
-        scale_eq = np.einsum("nij,nj->ni", np.abs(full), np.abs(q)) + np.abs(full_rhs) + 1e-300
-        return _Equilibrium(q=q, config=config, scale=scale, creep_x=creep_x, creep_y=creep_y,
-                            iterations=iterations, residual=np.max(np.abs(residual) / scale_eq, axis=1),
-                            stiff_w=stiff_w, failure=tuple(failure))
+                idx, p = idx[going], _take(p, going)
+                config, new, scale, previous = (tuple(x[going] for x in v) for v in (config, new, scale, previous))
+            previous, scale = scale, eq.next_scale(eq.ARRAY, iteration, previous, scale, new)
+        return iterations, tuple(w_out), tuple(scale_out), tuple(config_out), tuple(failure)
+
+    def _flanging_batch(self, p: eq.Problem, sums: tuple, first: tuple):
+        """:meth:`_flanging_one` for a batch: each problem tries its configuration ``first``, then the others in
+        order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
+        found."""
+        c = self.constants
+        w = eq.solve_wheelsets(eq.ARRAY, c, p, sums, *first)
+        ok = eq.consistent(eq.ARRAY, c, w[0], w[2], *first)
+        if ok.all():
+            return w, first, ok
+        w, config = [x.copy() for x in w], [x.copy() for x in first]
+        rest = np.flatnonzero(~ok)
+        sub, sub_sums = _take(p, rest), tuple(s[rest] for s in sums)
+        open_ = np.ones(rest.size, dtype=bool)
+        for k1, k2 in eq.FLANGE_ORDER:
+            trial = open_ & ((first[0][rest] != k1) | (first[1][rest] != k2))
+            if not trial.any():
+                continue
+            wk = eq.solve_wheelsets(eq.ARRAY, c, sub, sub_sums, k1, k2)
+            good = trial & eq.consistent(eq.ARRAY, c, wk[0], wk[2], k1, k2)
+            rows = rest[good]
+            for out, value in zip(w, wk, strict=True):
+                out[rows] = value[good]
+            config[0][rows], config[1][rows] = k1, k2
+            ok[rows] = True
+            open_ &= ~good
+            if not open_.any():
+                break
+        return tuple(w), tuple(config), ok
 
     def _result(self, batch: CurvingBatch, k: int, wind: float, buff: float, adhesion_limit: str) -> CurvingResult:
         """Problem ``k`` of a batch as a :class:`CurvingResult`."""
         q, config, scale = batch.displacements[k], batch.flange_contact[k], batch.creep_scale[k]
         loads = batch.loads[k]
-        notes = []
-        if np.any(batch.vertical_n[k] <= 0.0):
-            notes.append("a wheel is unloaded (vertical load <= 0): the vehicle overturns")
-        if loads.on_lateral_stops:
-            notes.append("the carbody rests on the secondary lateral stops")
-        if np.any(scale < 1.0):
-            notes.append("creep forces limited by adhesion")
         return CurvingResult(
             radius_m=float(batch.radius_m[k]), superelevation_m=float(batch.superelevation_m[k]),
             speed_m_per_s=float(batch.speed_m_per_s[k]), unbalance_m=float(batch.unbalance_m[k]),
@@ -869,134 +898,59 @@ class TruckModel:
             f11_n=tuple(batch.f11_n[k].tolist()), f22_n=tuple(batch.f22_n[k].tolist()),
             f23_nm=tuple(batch.f23_nm[k].tolist()), suspension_forces=tuple(batch.suspension_forces[k].tolist()),
             residual_relative=float(batch.residual_relative[k]), iterations=int(batch.iterations[k]),
-            adhesion_limit=adhesion_limit, notes=tuple(notes),
+            adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale.tolist()),
         )
 
 
-def _creepages(q: np.ndarray, a1: float, lam: float, r0: float, curvature: np.ndarray) \
-        -> tuple[np.ndarray, np.ndarray]:
-    """Creepages of each wheel (rows of ``q``) in the sense of the force on the rail: longitudinal and lateral.
+def _stacked(results: list[CurvingResult]) -> CurvingBatch:
+    """Solutions of single problems as the rows of a :class:`CurvingBatch`."""
+    def column(name: str, dtype=float) -> np.ndarray:
+        return np.array([getattr(r, name) for r in results], dtype=dtype)
 
-    The rail-on-wheel forces are :math:`F_x = \\pm f_{11} (\\lambda x/r_0 - a_1/R)` (outer +) and
-    :math:`F_y = -f_{22}\\psi`; the forces on the rail are their negatives.
-    """
-    rolling = lam * q[:, _WHEEL_X] / r0 - a1 * curvature[:, None]
-    return rolling * _OUTER_MINUS, q[:, _WHEEL_PSI]
-
-
-def _adhesion_scale(f11, f22, creep_x, creep_y, normal, q, lam, a1, mu, mode, stiff_w, transfer) -> np.ndarray:
-    """Factors on the creep coefficients (rows: problems, columns: wheels) that keep the creep forces within the
-    adhesion limit.
-
-    ``"axle"`` (the report): the total lateral creep plus gravitational force of each axle is limited to
-    :math:`\\mu W`. ``"wheel"`` (Coulomb's limit of Kalker's theory): the resultant creep force of each wheel is
-    limited to :math:`\\mu N`. ``"both"``: the smaller factor of the two at each wheel.
-    """
-    out = np.ones_like(normal)
-    if mode != "axle":
-        demand = np.hypot(f11 * creep_x, f22 * creep_y)
-        capacity = mu * np.maximum(normal, 0.0)
-        over = demand > capacity
-        out = np.where(over, capacity / np.where(over, demand, 1.0), 1.0)
-    if mode != "wheel":
-        creep = f22[:, 0::2] * creep_y[:, 0::2] + f22[:, 1::2] * creep_y[:, 1::2]
-        grav = transfer * lam + stiff_w * lam * q[:, _AXLE_X] / a1
-        capacity = mu * (normal[:, 0::2] + normal[:, 1::2])
-        limited = (np.abs(creep + grav) > capacity) & (creep != 0.0)
-        room = np.clip((capacity - np.sign(creep) * grav) / np.where(limited, np.abs(creep), 1.0), 0.0, 1.0)
-        room = np.where(limited, room, 1.0)
-        out[:, 0::2] = np.minimum(out[:, 0::2], room)
-        out[:, 1::2] = np.minimum(out[:, 1::2], room)
-    return out
+    return CurvingBatch(
+        radius_m=column("radius_m"), superelevation_m=column("superelevation_m"),
+        speed_m_per_s=column("speed_m_per_s"), unbalance_m=column("unbalance_m"),
+        loads=tuple(r.loads for r in results), displacements=column("displacements"),
+        flange_contact=column("flange_contact", int), lateral_creep_n=column("lateral_creep_n"),
+        longitudinal_creep_n=column("longitudinal_creep_n"), flange_n=column("flange_n"),
+        gravitational_n=column("gravitational_n"), vertical_n=column("vertical_n"),
+        creep_scale=column("creep_scale"), f11_n=column("f11_n"), f22_n=column("f22_n"), f23_nm=column("f23_nm"),
+        suspension_forces=column("suspension_forces"), residual_relative=column("residual_relative"),
+        iterations=column("iterations", int), failure=(None,) * len(results),
+        static_wheel_load_n=results[0].static_wheel_load_n)
 
 
-def _aitken(x0: np.ndarray, x1: np.ndarray, x2: np.ndarray) -> np.ndarray:
-    """Aitken's extrapolation of three successive fixed-point iterates, kept only where it stays in [0, 1].
-
-    .. math:: x^* = x_2 - \\frac{(x_2 - x_1)^2}{x_2 - 2x_1 + x_0}
-
-    The creep scale factors oscillate toward their limit (ratio about -0.2 per step); every third step of the
-    adhesion iteration extrapolates, which settles it in about half the steps without moving the limit.
-
-    References
-    ----------
-    A. C. Aitken, "On Bernoulli's numerical solution of algebraic equations", Proc. R. Soc. Edinburgh 46 (1926)
-    289-305.
-    """
-    d1, d2 = x1 - x0, x2 - x1
-    den = d2 - d1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        extrapolated = x2 - d2 * d2 / den
-    ok = (np.abs(den) > 1e-14) & (extrapolated >= 0.0) & (extrapolated <= 1.0)
-    return np.where(ok, extrapolated, x2)
+def _notes(vertical_n, on_stops: bool, scale) -> tuple[str, ...]:
+    """The notes of a solution: overturning, carbody on the lateral stops, creep limited by adhesion."""
+    notes = []
+    if min(vertical_n) <= 0.0:
+        notes.append("a wheel is unloaded (vertical load <= 0): the vehicle overturns")
+    if on_stops:
+        notes.append("the carbody rests on the secondary lateral stops")
+    if min(scale) < 1.0:
+        notes.append("creep forces limited by adhesion")
+    return tuple(notes)
 
 
-def _with_flanges(matrix: np.ndarray, rhs: np.ndarray, kr: float, sigma: float,
-                  config: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The equations with the flange contacts of ``config`` (per problem and axle: 1 outer, -1 inner, 0 none).
-
-    Flanging the outer rail adds :math:`K_r (x - \\sigma)` to the wheelset's lateral equation, the inner rail
-    :math:`K_r (x + \\sigma)` (report, eqs. C-6, C-7).
-    """
-    m, r = matrix.copy(), rhs.copy()
-    m[:, _AXLE_X, _AXLE_X] += kr * (config != 0)
-    r[:, _AXLE_X] += config * (kr * sigma)
-    return m, r
+def _check_adhesion_limit(adhesion_limit: str) -> None:
+    if adhesion_limit not in ("axle", "wheel", "both"):
+        raise InputError(f"adhesion_limit must be 'axle', 'wheel' or 'both', got {adhesion_limit!r}",
+                         field="adhesion_limit")
 
 
-def _batched_solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """``matrix[k] x[k] = rhs[k]`` for every ``k``; NaN rows where a matrix is singular."""
-    try:
-        return np.linalg.solve(matrix, rhs[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        out = np.full(rhs.shape, np.nan)
-        for k in range(len(rhs)):
-            try:
-                out[k] = np.linalg.solve(matrix[k], rhs[k])
-            except np.linalg.LinAlgError:
-                continue
-        return out
+def _columns(radii_m, superelevations_m, speeds_m_per_s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    radii = np.atleast_1d(np.asarray(radii_m, dtype=float))
+    cants = np.atleast_1d(np.asarray(superelevations_m, dtype=float))
+    speeds = np.atleast_1d(np.asarray(speeds_m_per_s, dtype=float))
+    if not radii.shape == cants.shape == speeds.shape or radii.ndim != 1:
+        raise InputError("radii, superelevations and speeds must be 1-D arrays of equal length", field="radius")
+    return radii, cants, speeds
 
 
-def _consistent(q: np.ndarray, config: np.ndarray, sigma: float) -> np.ndarray:
-    """Whether each flanging wheelset is beyond its clearance and each free one within it (NaN: not consistent).
-
-    Free (0): :math:`|x| \\le \\sigma`; outer rail (1): :math:`x \\ge \\sigma`; inner rail (-1):
-    :math:`x \\le -\\sigma`, each to a tolerance of :math:`10^{-12} + 10^{-9}\\sigma`.
-    """
-    tol = 1e-12 + 1e-9 * sigma
-    lo = np.array([-np.inf, -sigma - tol, sigma - tol])[config + 1]
-    hi = np.array([-sigma + tol, sigma + tol, np.inf])[config + 1]
-    x = q[:, _AXLE_X]
-    return ((x >= lo) & (x <= hi)).all(axis=1)
-
-
-def _solve_flanging(matrix: np.ndarray, rhs: np.ndarray, kr: float, sigma: float,
-                    first: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Try every flanging configuration (none, outer, inner rail for each axle); keep the consistent one.
-
-    Each problem tries its configuration ``first`` (the previous iteration's), then the others in a fixed order,
-    and keeps the first consistent one (:func:`_consistent`). Returns the displacements, the configurations and
-    whether one was found, per problem.
-    """
-    q = _batched_solve(*_with_flanges(matrix, rhs, kr, sigma, first))
-    config = first.copy()
-    ok = _consistent(q, first, sigma)
-    rest = np.flatnonzero(~ok)
-    if rest.size:
-        # every configuration for the problems whose previous one no longer holds, in one batched solve
-        n_cfg, n_rest = len(_FLANGE_ORDER), rest.size
-        cfg = np.tile(_FLANGE_CONFIGS, (n_rest, 1))
-        m, r = _with_flanges(np.repeat(matrix[rest], n_cfg, axis=0), np.repeat(rhs[rest], n_cfg, axis=0), kr, sigma,
-                             cfg)
-        qc = _batched_solve(m, r)
-        good = (_consistent(qc, cfg, sigma) & np.any(cfg != np.repeat(first[rest], n_cfg, axis=0), axis=1))
-        good = good.reshape(n_rest, n_cfg)
-        found = good.any(axis=1)
-        pick = np.arange(n_rest) * n_cfg + good.argmax(axis=1)
-        rows = rest[found]
-        q[rows], config[rows], ok[rows] = qc[pick[found]], cfg[pick[found]], True
-    return q, config, ok
+@lru_cache(maxsize=64)
+def _model(params: TruckParams, leading: bool) -> TruckModel:
+    """The truck model of :func:`solve_truck`, built once per parameter set (models are never changed)."""
+    return TruckModel(params, leading=leading)
 
 
 def solve_truck(params: TruckParams, radius_m: float, superelevation_m: float, speed_m_per_s: float, *,
@@ -1069,7 +1023,7 @@ def solve_truck(params: TruckParams, radius_m: float, superelevation_m: float, s
     ----------
     Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
     """
-    return TruckModel(params, leading=leading).solve(
+    return _model(params, leading).solve(
         radius_m, superelevation_m, speed_m_per_s, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
         active_roll_rad=active_roll_rad, yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
         gravitational_stiffness=gravitational_stiffness)

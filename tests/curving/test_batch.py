@@ -98,10 +98,14 @@ def _bundled_vehicle(name: str):
 
 @pytest.mark.parametrize("vehicle", ["coach", "tilting", "metroliner", "lrc", "tgv-pse"])
 @pytest.mark.parametrize("leading", [True, False])
-def test_one_point_equals_its_row_of_a_batch(vehicle, leading, coach, tilting_coach):
-    """Issue 17 target 5: a single solution (``solve``) equals its row of a large batch (``solve_batch``, where the
-    point shares the numpy calls with others that converge at other steps or fail) to 1e-12 relative, over radii,
-    superelevations, speeds from stopped to well over balance, wind, buff and draft, both trucks."""
+def test_one_point_equals_its_row_of_a_batch(vehicle, leading, coach, tilting_coach, monkeypatch):
+    """Issue 17 target 5: a single solution (``solve``, on floats) equals its row of a batch solved on numpy columns
+    (``solve_batch``, where the point shares the numpy calls with others that converge at other steps or fail) to
+    1e-12 relative, over radii, superelevations, speeds from stopped to well over balance, wind, buff and draft, both
+    trucks."""
+    import ipeep.curving.truck as truck
+
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 0)  # this grid would otherwise be solved point by point
     veh = {"coach": coach, "tilting": tilting_coach}.get(vehicle) or _bundled_vehicle(vehicle)
     model = TruckModel(curving_params_from_model(veh), leading=leading)
     radii = [degree_of_curve_to_radius(math.radians(d)) for d in (0.5, 4.0, 12.0)]
@@ -127,3 +131,25 @@ def test_one_point_equals_its_row_of_a_batch(vehicle, leading, coach, tilting_co
             seen_limited |= min(one.creep_scale) < 1.0
     # the grid reaches flanging and the adhesion limit, not only the free linear case
     assert len(seen_contacts) >= 2 and seen_limited
+
+
+def test_a_small_batch_solved_point_by_point_equals_the_columns(coach, monkeypatch):
+    """Batches of up to SCALAR_BATCH_SIZE problems are solved one at a time: the same arrays, bit for bit, as the
+    numpy columns give; with a failing point the columns give the whole batch (its last iterate is kept)."""
+    import ipeep.curving.truck as truck
+
+    model = TruckModel(curving_params_from_model(coach))
+    radii, cants, speeds = [RADII[0], RADII[3], RADII[4]], [4 * INCH_M, 0.0, 6 * INCH_M], [45.0, 28.0, 12.0]
+    small = model.solve_batch(radii, cants, speeds, wind_pressure_pa=WIND_PRESSURE_PA)
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 0)
+    columns = model.solve_batch(radii, cants, speeds, wind_pressure_pa=WIND_PRESSURE_PA)
+    for name in ("radius_m", "unbalance_m", "displacements", "flange_contact", "lateral_creep_n", "flange_n",
+                 "gravitational_n", "vertical_n", "creep_scale", "f11_n", "f23_nm", "suspension_forces",
+                 "residual_relative", "iterations"):
+        assert np.array_equal(getattr(small, name), getattr(columns, name)), name
+    assert small.loads == columns.loads and small.failure == columns.failure == (None,) * 3
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 24)
+    monkeypatch.setattr(truck, "MAX_ADHESION_ITERATIONS", 1)
+    failing = model.solve_batch([1e12, RADII[4]], [0.0, 4 * INCH_M], [0.0, 30.0])
+    assert failing.failure[0] is None and "did not settle in 1 steps" in failing.failure[1]
+    assert np.isfinite(failing.displacements).all()

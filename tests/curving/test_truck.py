@@ -268,3 +268,40 @@ def test_result_to_dict_is_json_ready(params):
     assert "front_outer" in text and d["truck"] == "leading"
     assert set(d["wheels"]["front_outer"]) >= {"lateral_creep_n", "longitudinal_creep_n", "flange_n",
                                                "gravitational_n", "vertical_n", "l_over_v", "load_ratio"}
+
+
+@pytest.mark.parametrize("stiff", [False, True])
+def test_the_condensed_solution_solves_the_seven_equations(params, stiff):
+    """The solver eliminates the truck frame and solves the wheelsets by blocks: its displacements equal a pivoted
+    LU solution (LAPACK) of the seven equations (C-1)-(C-7) assembled here from the result (applied creep
+    coefficients, flange contact, loads), to 1e-12 of the largest; with a nearly rigid primary suspension (1e13 N/m,
+    where the condensed matrix is nearly singular) to 1e-9."""
+    from ipeep.curving.truck import TruckModel
+
+    p = params.replace(primary_lateral_offset_m=0.1, centre_plate_offset_m=0.05)
+    if stiff:
+        p = p.replace(primary_lateral_stiffness_n_per_m=1e13, primary_longitudinal_stiffness_n_per_m=1e13)
+    model = TruckModel(p)
+    for radius, speed in ((150.0, 30.0), (873.0, 40.0)):  # flanging and adhesion-limited; free
+        r = model.solve(radius, 4 * INCH_M, speed, wind_pressure_pa=WIND_PRESSURE_PA, buff_force_n=1e5)
+        a, rhs = model.suspension_matrix.copy(), -model.suspension_curvature_load / radius
+        ld, n, a1, lam = r.loads, np.array(r.vertical_n), p.half_gauge_m, p.conicity
+        d2 = p.truck_frame_cg_height_m
+        rhs[XT] += ld.truck_load + ld.truck_lateral_n
+        rhs[PSIT] += -ld.truck_load * p.centre_plate_offset_m
+        rhs[PHIT] -= 0.5 * (ld.carbody_lateral_n * (p.carbody_cg_height_m - d2) + ld.wind_n * (p.d4 - d2)
+                            + 2 * ld.buff_lateral_n * (p.buff_height_m - d2))
+        for axle, (xd, pd) in enumerate(((X1, PSI1), (X2, PSI2))):
+            w = slice(2 * axle, 2 * axle + 2)
+            load, contact = n[w].sum(), r.flange_contact[axle]
+            f11, f22 = sum(r.f11_n[w]), sum(r.f22_n[w])
+            a[xd, xd] += load * lam / a1 + (p.rail_lateral_stiffness_n_per_m if contact else 0.0)
+            a[xd, pd] += f22
+            a[pd, xd] += -f11 * a1 * lam / p.wheel_radius_m
+            a[pd, pd] += -load * lam * a1
+            rhs[xd] += ld.wheelset_lateral_n - (n[w][0] - n[w][1]) * lam \
+                + contact * p.rail_lateral_stiffness_n_per_m * p.flange_clearance_m
+            rhs[pd] += -f11 * a1 * a1 / radius
+        want = np.linalg.solve(a, rhs)
+        got = np.array(r.displacements)
+        assert np.abs(got - want).max() <= (1e-9 if stiff else 1e-12) * np.abs(want).max()

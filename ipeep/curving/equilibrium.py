@@ -1,0 +1,682 @@
+"""The formulas of the truck equilibrium (appendix C), written once for one problem or for a batch.
+
+Every function here takes its per-problem quantities as *columns*: a Python float for one problem (the single
+solution of :meth:`ipeep.curving.truck.TruckModel.solve`, which pays no numpy overhead) or a 1-D numpy array
+with one entry per problem (:meth:`~ipeep.curving.truck.TruckModel.solve_batch`). The few operations that differ
+between the two (a selection, a guarded quotient, a square root) go through the ``xp`` argument, :data:`SCALAR`
+or :data:`ARRAY`; everything else is the same IEEE arithmetic in the same order, so a problem solved alone and
+the same problem inside a batch agree bit for bit.
+
+The seven equations ``A q = r`` of (C-1)-(C-7) are solved by condensation. The truck-frame block ``T`` of the
+suspension matrix (``x_t, psi_t, phi_t``) carries no wheel/rail term, so it is eliminated once per truck model:
+
+.. math::
+
+    (S_{ww} - S_{wt} T^{-1} S_{tw} + D)\\, w = r_w - S_{wt} T^{-1} r_t, \\qquad
+    t = T^{-1} (r_t - S_{tw} w),
+
+with ``w = (x_a1, psi_a1, x_a2, psi_a2)`` and ``D`` the wheel/rail terms (creep, gravitational stiffness,
+flange contact), which act on each wheelset's own two equations. The constant matrices are computed in exact
+rational arithmetic and rounded once (the truck block is stiff and ``S_ww - S_wt T^{-1} S_tw`` nearly singular, so
+floating-point products would cancel), and the 4 x 4 system left is solved by its 2 x 2 blocks with one step of
+iterative refinement.
+
+References
+----------
+Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10); G. H. Golub and C. F. Van Loan, *Matrix Computations*,
+4th ed., 2013, secs. 3.2.10 (the Schur complement) and 3.5.3 (iterative refinement).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from types import SimpleNamespace
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from ipeep.units import G0_M_PER_S2
+
+ADHESION_TOLERANCE = 1e-8
+"""Relative change of the creep scale factors at which the adhesion iteration stops."""
+FLANGE_ORDER = ((0, 0), (0, 1), (0, -1), (1, 0), (1, 1), (1, -1), (-1, 0), (-1, 1), (-1, -1))
+"""Flanging configurations (front axle, rear axle; 1 outer rail, -1 inner, 0 none) in the order they are tried."""
+
+_W = (0, 1, 2, 3)  # x_a1, psi_a1, x_a2, psi_a2 in the report's DOF order
+_T = (4, 5, 6)  # x_t, psi_t, phi_t
+
+
+def _where_scalar(cond: bool, a: float, b: float) -> float:
+    return a if cond else b
+
+
+def _quotient_scalar(cond: bool, num: float, den: float, default: float) -> float:
+    return num / den if cond else default
+
+
+def _quotient_array(cond: np.ndarray, num: Any, den: Any, default: float) -> np.ndarray:
+    return np.where(cond, num / np.where(cond, den, 1.0), default)
+
+
+def _pick_array(values: tuple[float, ...], index: np.ndarray) -> np.ndarray:
+    return np.asarray(values)[index]
+
+
+SCALAR = SimpleNamespace(sqrt=math.sqrt, cbrt=math.cbrt, where=_where_scalar, maximum=max, minimum=min,
+                         quotient=_quotient_scalar, pick=lambda values, index: values[index])
+"""Operations on one problem's columns (Python floats)."""
+ARRAY = SimpleNamespace(sqrt=np.sqrt, cbrt=np.cbrt, where=np.where, maximum=np.maximum, minimum=np.minimum,
+                        quotient=_quotient_array, pick=_pick_array)
+"""The same operations on a batch's columns (numpy arrays, one entry per problem)."""
+
+
+class Constants(NamedTuple):
+    """What one truck model contributes to every problem: wheel/rail data and the condensed suspension.
+
+    Matrices are tuples of rows of Python floats; ``rows[i]`` lists the columns where row ``i`` of the
+    suspension matrix is not zero.
+    """
+
+    a1: float  # half gauge of the contact points [m]
+    lam: float  # conicity [-]
+    r0: float  # wheel radius [m]
+    kr: float  # lateral rail stiffness [N/m]
+    sigma: float  # flange clearance [m]
+    mu: float  # friction coefficient [-]
+    f11: float  # reduced Kalker coefficients at the nominal wheel load [N], [N], [N m]
+    f22: float
+    f23: float
+    nominal_wheel_load: float  # [N]
+    centre_plate_offset: float  # b_5 - b_4 [m]
+    levers: tuple[float, float, float]  # d_3 - d_2, d_4 - d_2, d_5 - d_2 [m]
+    suspension: tuple[tuple[float, ...], ...]  # S, 7 x 7
+    rows: tuple[tuple[int, ...], ...]
+    curvature_load: tuple[float, ...]  # S c per unit curvature (7)
+    condensed: tuple[tuple[float, ...], ...]  # K = S_ww - S_wt T^-1 S_tw, 4 x 4
+    to_wheelsets: tuple[tuple[float, ...], ...]  # S_wt T^-1, 4 x 3
+    truck_inverse: tuple[tuple[float, ...], ...]  # T^-1, 3 x 3
+    from_wheelsets: tuple[tuple[float, ...], ...]  # T^-1 S_tw, 3 x 4
+
+
+def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.ndarray, f11_n: float, f22_n: float,
+              f23_nm: float, nominal_wheel_load_n: float) -> Constants:
+    """The per-truck constants of the equilibrium: the suspension condensed onto the wheelset DOFs.
+
+    Parameters
+    ----------
+    params : TruckParams
+        Truck parameters (:class:`ipeep.curving.truck.TruckParams`).
+    suspension_matrix : ndarray, shape (7, 7)
+        Suspension stiffness matrix :math:`S = \\sum k B^T B` of (C-1)-(C-7) [N/m, N, N m].
+    curvature_load : ndarray, shape (7,)
+        Suspension constant terms per unit curvature, :math:`\\sum k B^T c` [N m, N m^2].
+    f11_n, f22_n, f23_nm : float
+        Kalker's coefficients at the nominal wheel load [N, N, N m], before the ``creep_reduction`` factor.
+    nominal_wheel_load_n : float
+        Wheel load at which they were computed [N].
+
+    Returns
+    -------
+    Constants
+
+    References
+    ----------
+    Report eqs. (C-1)-(C-7); Golub & Van Loan (2013), sec. 3.2.10 (the Schur complement).
+    """
+    p = params
+    s = np.asarray(suspension_matrix, dtype=float)
+    condensed, to_wheelsets, inverse, from_wheelsets = _condensation(s)
+    d2 = p.truck_frame_cg_height_m
+    return Constants(  # Python floats throughout: a numpy scalar would slow every operation on one problem
+        a1=float(p.half_gauge_m), lam=float(p.conicity), r0=float(p.wheel_radius_m),
+        kr=float(p.rail_lateral_stiffness_n_per_m), sigma=float(p.flange_clearance_m),
+        mu=float(p.friction_coefficient), f11=float(p.creep_reduction * f11_n), f22=float(p.creep_reduction * f22_n),
+        f23=float(p.creep_reduction * f23_nm), nominal_wheel_load=float(nominal_wheel_load_n),
+        centre_plate_offset=float(p.centre_plate_offset_m),
+        levers=(float(p.carbody_cg_height_m - d2), float(p.d4 - d2), float(p.buff_height_m - d2)),
+        suspension=tuple(map(tuple, s.tolist())),
+        rows=tuple(tuple(int(j) for j in np.flatnonzero(row)) for row in s),
+        curvature_load=tuple(np.asarray(curvature_load, dtype=float).tolist()),
+        condensed=condensed, to_wheelsets=to_wheelsets, truck_inverse=inverse, from_wheelsets=from_wheelsets)
+
+
+def _condensation(s: np.ndarray) -> tuple:
+    """:math:`S_{ww} - S_{wt} T^{-1} S_{tw}`, :math:`S_{wt} T^{-1}`, :math:`T^{-1}` and :math:`T^{-1} S_{tw}` in exact
+    rational arithmetic from the floating-point suspension matrix, each rounded once to the nearest float."""
+    f = [[Fraction(x) for x in row] for row in s.tolist()]
+    (a, b, c), (d, e, g), (h, k, m) = ([f[i][j] for j in _T] for i in _T)
+    det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
+    inverse = [[(e * m - g * k) / det, (c * k - b * m) / det, (b * g - c * e) / det],
+               [(g * h - d * m) / det, (a * m - c * h) / det, (c * d - a * g) / det],
+               [(d * k - e * h) / det, (b * h - a * k) / det, (a * e - b * d) / det]]
+    to_w = [[sum(f[i][_T[n]] * inverse[n][j] for n in range(3)) for j in range(3)] for i in _W]
+    from_w = [[sum(inverse[i][n] * f[_T[n]][j] for n in range(3)) for j in _W] for i in range(3)]
+    condensed = [[f[i][j] - sum(to_w[r][n] * f[_T[n]][j] for n in range(3)) for j in _W] for r, i in enumerate(_W)]
+    return tuple(tuple(tuple(float(x) for x in row) for row in matrix)
+                 for matrix in (condensed, to_w, inverse, from_w))
+
+
+class Problem(NamedTuple):
+    """One problem's (or a batch's) columns that stay fixed through the adhesion iteration.
+
+    Wheel tuples are ordered front outer, front inner, rear outer, rear inner; axle tuples front, rear.
+    """
+
+    radius: Any  # R [m]
+    curvature: Any  # 1/R [1/m]
+    normal: tuple  # wheel loads N [N] (4)
+    f11: tuple  # reduced creep coefficients at the wheel loads [N] (4)
+    f22: tuple
+    f23: tuple  # [N m]
+    wheel_capacity: tuple  # mu max(N, 0) [N] (4)
+    axle_capacity: tuple  # mu W [N] (2)
+    transfer: tuple  # N_o - N_i [N] (2)
+    stiffness_load: tuple  # axle load of the gravitational stiffness, W or 0 [N] (2)
+    gravity_terms: tuple  # W lambda / a_1 on x_a, -W lambda a_1 on psi_a, per wheelset (4, ``w`` order)
+    rhs: tuple  # right-hand side of (C-1)-(C-7) without the creep and flange terms (7)
+    reduced_rhs: tuple  # r_w - S_wt T^-1 r_t (4)
+    truck_part: tuple  # T^-1 r_t (3)
+
+
+def problem(xp: Any, c: Constants, normal: tuple, truck_load: Any, truck_lateral: Any, carbody_lateral: Any,
+            wind: Any, buff_lateral: Any, wheelset_lateral: Any, radius: Any, yaw_torque: float,
+            gravitational_stiffness: bool) -> Problem:
+    """The fixed part of the equations of one problem (floats) or of a batch (arrays).
+
+    Creep coefficients at each wheel load (the contact ellipse keeps its shape, its axes scale with
+    :math:`N^{1/3}`): :math:`f_{11}, f_{22} \\propto N^{2/3}`, :math:`f_{23} \\propto N`; zero for an unloaded
+    wheel. The right-hand side of (C-1)-(C-7): suspension constants :math:`-S c / R`, the carbody load on the truck
+    :math:`\\tfrac12 (P_c + F_N + 2F_{BL})` and :math:`P_t` on ``x_t``, its moment about the centre plate and
+    TORQS on ``psi_t``, the carbody moments on ``phi_t``, and :math:`P_a - (N_o - N_i)\\lambda` on each ``x_a``;
+    the gravitational stiffness :math:`W\\lambda/a_1` and :math:`-W\\lambda a_1` on each wheelset's diagonal.
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    c : Constants
+        The truck's constants.
+    normal : tuple of 4 columns
+        Wheel loads [N].
+    truck_load, truck_lateral, carbody_lateral, wind, buff_lateral, wheelset_lateral : column
+        :math:`\\tfrac12 (P_c + F_N + 2F_{BL})`, :math:`P_t`, :math:`P_c`, :math:`F_N`, :math:`F_{BL}`, :math:`P_a`
+        of :class:`~ipeep.curving.truck.BodyLoads` [N].
+    radius : column
+        Curve radius [m].
+    yaw_torque : float
+        TORQS [N m].
+    gravitational_stiffness : bool
+        Include the gravitational stiffness terms.
+
+    Returns
+    -------
+    Problem
+
+    References
+    ----------
+    Report eqs. (C-1)-(C-9); Kalker (1967) (creep coefficients); Wickens (1965) (gravitational stiffness).
+    """
+    curvature = 1.0 / radius
+    creep = []
+    for n in normal:
+        ratio = xp.maximum(n, 0.0) / c.nominal_wheel_load
+        root = xp.cbrt(ratio)
+        creep.append((c.f11 * (root * root), c.f22 * (root * root), c.f23 * ratio))
+    axle_w = (normal[0] + normal[1], normal[2] + normal[3])
+    transfer = (normal[0] - normal[1], normal[2] - normal[3])
+    stiff = axle_w if gravitational_stiffness else (0.0 * axle_w[0], 0.0 * axle_w[1])
+    gravity = (stiff[0] * c.lam / c.a1, -stiff[0] * c.lam * c.a1, stiff[1] * c.lam / c.a1,
+               -stiff[1] * c.lam * c.a1)
+    load = c.curvature_load
+    d_c, d_w, d_b = c.levers
+    rhs = (-load[0] * curvature + (wheelset_lateral - transfer[0] * c.lam), -load[1] * curvature,
+           -load[2] * curvature + (wheelset_lateral - transfer[1] * c.lam), -load[3] * curvature,
+           -load[4] * curvature + (truck_load + truck_lateral),
+           -load[5] * curvature + (-truck_load * c.centre_plate_offset + yaw_torque),
+           -load[6] * curvature - 0.5 * (carbody_lateral * d_c + wind * d_w + 2.0 * buff_lateral * d_b))
+    r_t = rhs[4:]
+    g = c.to_wheelsets
+    reduced = tuple(rhs[i] - (g[i][0] * r_t[0] + g[i][1] * r_t[1] + g[i][2] * r_t[2]) for i in range(4))
+    t = c.truck_inverse
+    truck_part = tuple(t[j][0] * r_t[0] + t[j][1] * r_t[1] + t[j][2] * r_t[2] for j in range(3))
+    return Problem(
+        radius=radius, curvature=curvature, normal=tuple(normal), f11=tuple(x[0] for x in creep),
+        f22=tuple(x[1] for x in creep), f23=tuple(x[2] for x in creep),
+        wheel_capacity=tuple(c.mu * xp.maximum(n, 0.0) for n in normal),
+        axle_capacity=(c.mu * axle_w[0], c.mu * axle_w[1]), transfer=transfer, stiffness_load=stiff,
+        gravity_terms=gravity, rhs=rhs, reduced_rhs=reduced, truck_part=truck_part)
+
+
+def creep_sums(p: Problem, scale: tuple) -> tuple:
+    """Each axle's scaled creep coefficients summed over its two wheels: ``(f11_1, f22_1, f11_2, f22_2)`` [N].
+
+    Parameters
+    ----------
+    p : Problem
+        The problem(s).
+    scale : tuple of 4 columns
+        Factors on the creep coefficients from the adhesion limit [-].
+
+    Returns
+    -------
+    tuple of 4 columns
+        :math:`f_{11,o} + f_{11,i}` and :math:`f_{22,o} + f_{22,i}` of the front, then the rear axle.
+
+    References
+    ----------
+    Report eqs. (C-4)-(C-7) (creep terms).
+    """
+    f11, f22 = p.f11, p.f22
+    return (f11[0] * scale[0] + f11[1] * scale[1], f22[0] * scale[0] + f22[1] * scale[1],
+            f11[2] * scale[2] + f11[3] * scale[3], f22[2] * scale[2] + f22[3] * scale[3])
+
+
+def solve_wheelsets(xp: Any, c: Constants, p: Problem, sums: tuple, config1: Any, config2: Any) -> tuple:
+    """Wheelset displacements ``(x_a1, psi_a1, x_a2, psi_a2)`` of the condensed equations for one flanging state.
+
+    Each wheelset's 2 x 2 block is the condensed suspension plus
+
+    .. math::
+
+        \\begin{pmatrix} W\\lambda/a_1 + K_r [c \\ne 0] & f_{22,o} + f_{22,i} \\\\
+        -(f_{11,o} + f_{11,i}) a_1\\lambda / r_0 & -W\\lambda a_1 \\end{pmatrix}, \\qquad
+        \\Delta r = \\begin{pmatrix} c K_r \\sigma \\\\ -(f_{11,o} + f_{11,i}) a_1^2 / R \\end{pmatrix}
+
+    (``c`` the flanging state: 1 outer rail, -1 inner, 0 none). The 4 x 4 system is solved by its 2 x 2 blocks
+    (the front wheelset eliminated through its inverse, the rear one from the Schur complement), then refined once
+    on its residual, which makes the solution as accurate as a pivoted elimination's (the suspension couples the
+    wheelsets almost rigidly in lateral translation, so the Schur complement cancels). A singular system gives
+    non-finite displacements (arrays) or :class:`ZeroDivisionError` (floats).
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    c : Constants
+        The truck's constants.
+    p : Problem
+        The problem(s).
+    sums : tuple of 4 columns
+        :func:`creep_sums`.
+    config1, config2 : int or int array
+        Flanging state of the front and rear axle.
+
+    Returns
+    -------
+    tuple of 4 columns
+        :math:`x_{a1}, \\psi_{a1}, x_{a2}, \\psi_{a2}` [m, rad].
+
+    References
+    ----------
+    Report eqs. (C-4)-(C-7) (wheelset equations with creep, gravitational stiffness and flange contact);
+    Golub & Van Loan (2013), secs. 3.2.10 (block elimination) and 3.5.3 (iterative refinement).
+    """
+    k, grav, rhs = c.condensed, p.gravity_terms, p.reduced_rhs
+    yaw, curv = -c.a1 * c.lam / c.r0, -c.a1 * c.a1 * p.curvature
+    s11_1, s22_1, s11_2, s22_2 = sums
+    a = (k[0][0] + grav[0] + c.kr * (config1 != 0), k[0][1] + s22_1, k[1][0] + yaw * s11_1, k[1][1] + grav[1])
+    d = (k[2][2] + grav[2] + c.kr * (config2 != 0), k[2][3] + s22_2, k[3][2] + yaw * s11_2, k[3][3] + grav[3])
+    u = (k[0][2], k[0][3], k[1][2], k[1][3])  # front rows, rear columns
+    v = (k[2][0], k[2][1], k[3][0], k[3][1])  # rear rows, front columns
+    b = (rhs[0] + config1 * (c.kr * c.sigma), rhs[1] + s11_1 * curv, rhs[2] + config2 * (c.kr * c.sigma),
+         rhs[3] + s11_2 * curv)
+    factors = _block_factors(a, d, u, v)
+    w = _block_solve(factors, b)
+    # one step of iterative refinement on the residual of the same equations
+    x1, psi1, x2, psi2 = w
+    residual = (b[0] - (a[0] * x1 + a[1] * psi1 + u[0] * x2 + u[1] * psi2),
+                b[1] - (a[2] * x1 + a[3] * psi1 + u[2] * x2 + u[3] * psi2),
+                b[2] - (v[0] * x1 + v[1] * psi1 + d[0] * x2 + d[1] * psi2),
+                b[3] - (v[2] * x1 + v[3] * psi1 + d[2] * x2 + d[3] * psi2))
+    dx1, dpsi1, dx2, dpsi2 = _block_solve(factors, residual)
+    return x1 + dx1, psi1 + dpsi1, x2 + dx2, psi2 + dpsi2
+
+
+def _block_factors(a: tuple, d: tuple, u: tuple, v: tuple) -> tuple:
+    """Block LU factors of ``[[A, U], [V, D]]`` (2 x 2 blocks, row-major tuples): ``A``, its determinant,
+    :math:`A^{-1} U` and the Schur complement :math:`E = D - V A^{-1} U` with its determinant."""
+    det_a = a[0] * a[3] - a[1] * a[2]
+    x = ((a[3] * u[0] - a[1] * u[2]) / det_a, (a[3] * u[1] - a[1] * u[3]) / det_a,
+         (a[0] * u[2] - a[2] * u[0]) / det_a, (a[0] * u[3] - a[2] * u[1]) / det_a)
+    e = (d[0] - (v[0] * x[0] + v[1] * x[2]), d[1] - (v[0] * x[1] + v[1] * x[3]),
+         d[2] - (v[2] * x[0] + v[3] * x[2]), d[3] - (v[2] * x[1] + v[3] * x[3]))
+    return a, det_a, x, v, e, e[0] * e[3] - e[1] * e[2]
+
+
+def _block_solve(factors: tuple, b: tuple) -> tuple:
+    """The solution of the factored 4 x 4 system for the right-hand side ``b``."""
+    a, det_a, x, v, e, det_e = factors
+    y0, y1 = (a[3] * b[0] - a[1] * b[1]) / det_a, (a[0] * b[1] - a[2] * b[0]) / det_a
+    h0, h1 = b[2] - (v[0] * y0 + v[1] * y1), b[3] - (v[2] * y0 + v[3] * y1)
+    x2, psi2 = (e[3] * h0 - e[1] * h1) / det_e, (e[0] * h1 - e[2] * h0) / det_e
+    return y0 - (x[0] * x2 + x[1] * psi2), y1 - (x[2] * x2 + x[3] * psi2), x2, psi2
+
+
+def consistent(xp: Any, c: Constants, x1: Any, x2: Any, config1: Any, config2: Any) -> Any:
+    """Whether each flanging wheelset is beyond its clearance and each free one within it.
+
+    Free (0): :math:`|x| \\le \\sigma`; outer rail (1): :math:`x \\ge \\sigma`; inner rail (-1):
+    :math:`x \\le -\\sigma`, each to a tolerance of :math:`10^{-12} + 10^{-9}\\sigma`; a non-finite displacement
+    (singular equations) is not consistent.
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    c : Constants
+        The truck's constants.
+    x1, x2 : column
+        Lateral displacements of the front and rear wheelset [m].
+    config1, config2 : int or int array
+        Their flanging states.
+
+    Returns
+    -------
+    bool or bool array
+
+    References
+    ----------
+    Report sec. 2.5 and eqs. (C-6), (C-7) (flange contact beyond the clearance).
+    """
+    tol = 1e-12 + 1e-9 * c.sigma
+    lo = (-math.inf, -c.sigma - tol, c.sigma - tol)
+    hi = (-c.sigma + tol, c.sigma + tol, math.inf)
+    return ((x1 >= xp.pick(lo, config1 + 1)) & (x1 <= xp.pick(hi, config1 + 1)) & (abs(x1) < math.inf)
+            & (x2 >= xp.pick(lo, config2 + 1)) & (x2 <= xp.pick(hi, config2 + 1)) & (abs(x2) < math.inf))
+
+
+def creepages(c: Constants, p: Problem, x1: Any, psi1: Any, x2: Any, psi2: Any) -> tuple[tuple, tuple]:
+    """Creepages of each wheel in the sense of the force on the rail: longitudinal and lateral.
+
+    The rail-on-wheel forces are :math:`F_x = \\pm f_{11} (\\lambda x/r_0 - a_1/R)` (outer +) and
+    :math:`F_y = -f_{22}\\psi`; the forces on the rail are their negatives.
+
+    Parameters
+    ----------
+    c : Constants
+        The truck's constants.
+    p : Problem
+        The problem(s).
+    x1, psi1, x2, psi2 : column
+        Wheelset displacements [m, rad].
+
+    Returns
+    -------
+    tuple of 4 columns, tuple of 4 columns
+        Longitudinal and lateral creepage of each wheel [-].
+
+    References
+    ----------
+    Report eqs. (C-4)-(C-7); Garg & Dukkipati (1984), ch. 5 (creepages of a coned wheelset).
+    """
+    front = c.lam * x1 / c.r0 - c.a1 * p.curvature
+    rear = c.lam * x2 / c.r0 - c.a1 * p.curvature
+    return (-front, front, -rear, rear), (psi1, psi1, psi2, psi2)
+
+
+def adhesion_scale(xp: Any, c: Constants, p: Problem, creep_x: tuple, creep_y: tuple, x1: Any, x2: Any,
+                   mode: str) -> tuple:
+    """Factors on the creep coefficients of each wheel that keep the creep forces within the adhesion limit.
+
+    ``"axle"`` (the report): the total lateral creep plus gravitational force of each axle is limited to
+    :math:`\\mu W`. ``"wheel"`` (Coulomb's limit of Kalker's theory): the resultant creep force of each wheel is
+    limited to :math:`\\mu N`. ``"both"``: the smaller factor of the two at each wheel.
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    c : Constants
+        The truck's constants.
+    p : Problem
+        The problem(s).
+    creep_x, creep_y : tuple of 4 columns
+        :func:`creepages` [-].
+    x1, x2 : column
+        Wheelset lateral displacements [m].
+    mode : {"both", "axle", "wheel"}
+        The adhesion limit.
+
+    Returns
+    -------
+    tuple of 4 columns
+        Factors in [0, 1].
+
+    References
+    ----------
+    Report sec. 2.5 (adhesion limit per axle); Kalker (1967) (Coulomb's limit per wheel).
+    """
+    f11, f22, quotient, minimum = p.f11, p.f22, xp.quotient, xp.minimum
+    out = [1.0, 1.0, 1.0, 1.0]
+    if mode != "axle":
+        sqrt, wheel_capacity = xp.sqrt, p.wheel_capacity
+        for w in range(4):
+            fx, fy = f11[w] * creep_x[w], f22[w] * creep_y[w]
+            demand = sqrt(fx * fx + fy * fy)
+            capacity = wheel_capacity[w]
+            out[w] = quotient(demand > capacity, capacity, demand, 1.0)
+    if mode != "wheel":
+        lam = c.lam
+        for o, i, x, transfer, stiff, capacity in ((0, 1, x1, p.transfer[0], p.stiffness_load[0], p.axle_capacity[0]),
+                                                   (2, 3, x2, p.transfer[1], p.stiffness_load[1], p.axle_capacity[1])):
+            creep = f22[o] * creep_y[o] + f22[i] * creep_y[i]
+            grav = transfer * lam + stiff * lam * x / c.a1
+            limited = (abs(creep + grav) > capacity) & (creep != 0.0)
+            sign = xp.where(creep > 0.0, 1.0, -1.0)
+            room = minimum(xp.maximum(quotient(limited, capacity - sign * grav, abs(creep), 1.0), 0.0), 1.0)
+            out[o], out[i] = minimum(out[o], room), minimum(out[i], room)
+    return tuple(out)
+
+
+def settled(new: tuple, scale: tuple) -> Any:
+    """Whether the adhesion iteration has settled: every factor moved by at most
+    :math:`10^{-12} +` :data:`ADHESION_TOLERANCE` times its value.
+
+    Parameters
+    ----------
+    new, scale : tuple of 4 columns
+        The factors the last solution asks for and the ones it was solved with.
+
+    Returns
+    -------
+    bool or bool array
+
+    References
+    ----------
+    Report sec. 2.5 (the creep coefficients reduced until the adhesion limit holds).
+    """
+    out = abs(new[0] - scale[0]) <= 1e-12 + ADHESION_TOLERANCE * scale[0]
+    for w in (1, 2, 3):
+        out = out & (abs(new[w] - scale[w]) <= 1e-12 + ADHESION_TOLERANCE * scale[w])
+    return out
+
+
+def next_scale(xp: Any, iteration: int, previous: tuple, scale: tuple, new: tuple) -> tuple:
+    """The creep scale factors of the next adhesion step: the new ones, Aitken's extrapolation every third step,
+    the mean of the last two after 20 steps.
+
+    Aitken's extrapolation of three successive iterates, kept only where it stays in [0, 1]:
+
+    .. math:: x^* = x_2 - \\frac{(x_2 - x_1)^2}{x_2 - 2x_1 + x_0}
+
+    The factors oscillate toward their limit (ratio about -0.2 per step); extrapolating settles the iteration in
+    about half the steps without moving the limit.
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    iteration : int
+        The step just done (from 1).
+    previous, scale, new : tuple of 4 columns
+        The factors of the step before, of this step, and those this step's solution asks for.
+
+    Returns
+    -------
+    tuple of 4 columns
+
+    References
+    ----------
+    A. C. Aitken, "On Bernoulli's numerical solution of algebraic equations", Proc. R. Soc. Edinburgh 46 (1926)
+    289-305.
+    """
+    if iteration >= 20:
+        return tuple(0.5 * (s + n) for s, n in zip(scale, new, strict=True))
+    if iteration % 3:
+        return new
+    out = []
+    for x0, x1, x2 in zip(previous, scale, new, strict=True):
+        d1, d2 = x1 - x0, x2 - x1
+        den = d2 - d1
+        extrapolated = xp.quotient(abs(den) > 1e-14, d2 * d2, den, math.nan)
+        extrapolated = x2 - extrapolated
+        out.append(xp.where((extrapolated >= 0.0) & (extrapolated <= 1.0), extrapolated, x2))
+    return tuple(out)
+
+
+def truck_dofs(c: Constants, p: Problem, w: tuple) -> tuple:
+    """Truck-frame displacements from the wheelsets', :math:`t = T^{-1} r_t - T^{-1} S_{tw} w`.
+
+    Parameters
+    ----------
+    c : Constants
+        The truck's constants.
+    p : Problem
+        The problem(s).
+    w : tuple of 4 columns
+        :func:`solve_wheelsets`.
+
+    Returns
+    -------
+    tuple of 3 columns
+        :math:`x_t, \\psi_t, \\phi_t` [m, rad, rad].
+
+    References
+    ----------
+    Report eqs. (C-1)-(C-3).
+    """
+    f = c.from_wheelsets
+    return tuple(p.truck_part[j] - (f[j][0] * w[0] + f[j][1] * w[1] + f[j][2] * w[2] + f[j][3] * w[3])
+                 for j in range(3))
+
+
+class Outputs(NamedTuple):
+    """The equilibrium's outputs (columns), as :class:`~ipeep.curving.truck.CurvingResult` names them."""
+
+    displacements: tuple  # 7
+    lateral_creep: tuple  # 4
+    longitudinal_creep: tuple
+    flange: tuple
+    gravitational: tuple
+    f11: tuple  # applied (scaled)
+    f22: tuple
+    suspension_forces: tuple  # 7
+    residual: Any
+
+
+def outputs(xp: Any, c: Constants, p: Problem, w: tuple, scale: tuple, config1: Any, config2: Any) -> Outputs:
+    """Wheel/rail forces, suspension forces and the residual of the seven equations at a solution.
+
+    Forces of the wheel on the rail (creep, flange and gravitational parts, outer wheel upper sign):
+
+    .. math:: L = f_{22}\\psi + K_r (x \\mp \\sigma) \\pm N\\left(\\lambda \\pm \\frac{W}{N_o + N_i}
+              \\frac{\\lambda x}{a_1}\\right), \\qquad
+              F_x = \\mp f_{11}\\left(\\frac{\\lambda x}{r_0} - \\frac{a_1}{R}\\right)
+
+    The suspension forces are :math:`-(S q + S c / R)`; the residual is the largest of the seven
+    :math:`|A q - r|` relative to the sum of the magnitudes of each equation's terms.
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    c : Constants
+        The truck's constants.
+    p : Problem
+        The problem(s).
+    w : tuple of 4 columns
+        Wheelset displacements.
+    scale : tuple of 4 columns
+        Creep scale factors of the solution.
+    config1, config2 : int or int array
+        Flanging states.
+
+    Returns
+    -------
+    Outputs
+
+    References
+    ----------
+    Report eqs. (C-1)-(C-7), (C-10).
+    """
+    q = (*w, *truck_dofs(c, p, w))
+    creep_x, creep_y = creepages(c, p, *w)
+    f11 = tuple(f * s for f, s in zip(p.f11, scale, strict=True))
+    f22 = tuple(f * s for f, s in zip(p.f22, scale, strict=True))
+    gravitational, flange = [], []
+    for axle, x, config in ((0, w[0], config1), (1, w[2], config2)):
+        o, i = 2 * axle, 2 * axle + 1
+        roll = c.lam * x / c.a1
+        share = p.stiffness_load[axle] / (p.normal[o] + p.normal[i])
+        gravitational += [p.normal[o] * (c.lam + share * roll), -p.normal[i] * (c.lam - share * roll)]
+        flange += [xp.where(config > 0, c.kr * (x - c.sigma), 0.0), xp.where(config < 0, c.kr * (x + c.sigma), 0.0)]
+    # S q row by row, and the sum of its terms' magnitudes
+    s, zero = c.suspension, 0.0 * p.radius
+    spring, size = [], []
+    for row, cols in zip(s, c.rows, strict=True):
+        total = magnitude = zero
+        for j in cols:
+            term = row[j] * q[j]
+            total, magnitude = total + term, magnitude + abs(term)
+        spring.append(total)
+        size.append(magnitude)
+    suspension_forces = tuple(-(total + load / p.radius) for total, load in zip(spring, c.curvature_load,
+                                                                                 strict=True))
+    # the full equations: the wheel/rail terms of each wheelset's two rows, the creep and flange parts of the right
+    sums = creep_sums(p, scale)
+    yaw, curv, grav = -c.a1 * c.lam / c.r0, -c.a1 * c.a1 * p.curvature, p.gravity_terms
+    extra = ((grav[0] + c.kr * (config1 != 0)) * q[0], sums[1] * q[1], yaw * sums[0] * q[0], grav[1] * q[1],
+             (grav[2] + c.kr * (config2 != 0)) * q[2], sums[3] * q[3], yaw * sums[2] * q[2], grav[3] * q[3])
+    rhs = (p.rhs[0] + config1 * (c.kr * c.sigma), p.rhs[1] + sums[0] * curv, p.rhs[2] + config2 * (c.kr * c.sigma),
+           p.rhs[3] + sums[2] * curv, *p.rhs[4:])
+    residual = zero
+    for i in range(7):
+        total, magnitude = spring[i], size[i] + abs(rhs[i]) + 1e-300
+        if i < 4:
+            total = total + extra[2 * i] + extra[2 * i + 1]
+            magnitude = magnitude + abs(extra[2 * i]) + abs(extra[2 * i + 1])
+        residual = xp.maximum(residual, abs(total - rhs[i]) / magnitude)
+    return Outputs(
+        displacements=q, lateral_creep=tuple(f * y for f, y in zip(f22, creep_y, strict=True)),
+        longitudinal_creep=tuple(f * x for f, x in zip(f11, creep_x, strict=True)), flange=tuple(flange),
+        gravitational=tuple(gravitational), f11=f11, f22=f22, suspension_forces=suspension_forces,
+        residual=residual)
+
+
+def unbalance(xp: Any, radius: Any, superelevation: Any, speed: Any, gauge: float) -> Any:
+    """Unbalance of a curve run at a speed, the inverse of eq. (B-1) (the formula of
+    :func:`ipeep.curves.unbalance.unbalance_at_speed`, here on validated columns without its checks).
+
+    .. math:: U = \\frac{G\\, V^2/(R g_0)}{\\sqrt{1 + (V^2/(R g_0))^2}} - E
+
+    Parameters
+    ----------
+    xp : SimpleNamespace
+        :data:`SCALAR` or :data:`ARRAY`.
+    radius, superelevation, speed : column
+        R [m], E [m], V [m/s].
+    gauge : float
+        Effective gauge G [m].
+
+    Returns
+    -------
+    column
+        U [m].
+
+    References
+    ----------
+    Report appendix B, eq. (B-1).
+    """
+    q = speed * speed / (radius * G0_M_PER_S2)
+    return gauge * q / xp.sqrt(1.0 + q * q) - superelevation
