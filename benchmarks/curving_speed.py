@@ -5,7 +5,8 @@ Run as ``python benchmarks/curving_speed.py [--repeat N]``. The first line is th
 target: the CPU time of one ``solve_truck`` call (model built, the public entry point), best of N, beside
 ``uptime``. The vehicle is the Amfleet-like test coach of
 tests/curving/conftest.py (estimates); the map spans 0.5-10 deg of curve and 0-12 in of unbalance at 4 in
-superelevation, both trucks solved at every point with the 15-psf wind. Every figure is the best of
+superelevation, both trucks solved at every point with the 15-psf wind; the five-curve assessment is the batch the
+review (and each uncertainty draw) runs per vehicle. Every figure is the best of
 ``--repeat`` runs, wall and CPU time, printed with the machine's load average: on a shared machine compare the
 CPU time with the target.
 """
@@ -26,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "curving"
 
 from conftest import AMFLEET_LIKE  # noqa: E402
 
-from ipeep.curving import curving_params_from_model, safety_map, solve_truck  # noqa: E402
+from ipeep.curving import assess_curves, curving_params_from_model, safety_map, solve_truck  # noqa: E402
 from ipeep.curving.truck import TruckModel  # noqa: E402
 from ipeep.io.loader import parse  # noqa: E402
 from ipeep.units import INCH_M, MPH_M_PER_S, degree_of_curve_to_radius  # noqa: E402
@@ -68,6 +69,12 @@ def main() -> None:
               f"({model.solve(r, e, v).iterations} adhesion steps): prebuilt model {reuse[0] * 1e3:.3f} ms wall, "
               f"{reuse[1] * 1e3:.3f} ms CPU ({reuse[1] / TARGET_SOLUTION_S:.1f} x the 0.2 ms target); "
               f"with the model built {full[1] * 1e3:.3f} ms CPU")
+    critical = [degree_of_curve_to_radius(math.radians(d)) for d in (1.0, 2.0, 3.0, 4.0, 6.0)]
+    speeds = [40.0, 36.0, 32.0, 30.0, 25.0]
+    wall, cpu = best_of(lambda: assess_curves(vehicle, critical, [4 * INCH_M] * 5, speeds,
+                                              transitions_m=[100.0] * 5), args.repeat, 5)
+    print(f"assess_curves on 5 curves (the review's critical curves, both trucks, parameters built; each "
+          f"uncertainty draw does this per vehicle): {wall * 1e3:.2f} ms wall, {cpu * 1e3:.2f} ms CPU")
     radii = [degree_of_curve_to_radius(math.radians(d)) for d in np.linspace(0.5, 10.0, 50)]
     unbalances = np.linspace(0.0, 12.0, 50) * INCH_M
     smap = safety_map(vehicle, radii, unbalances)

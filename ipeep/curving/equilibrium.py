@@ -97,6 +97,9 @@ class Constants(NamedTuple):
     to_wheelsets: tuple[tuple[float, ...], ...]  # S_wt T^-1, 4 x 3
     truck_inverse: tuple[tuple[float, ...], ...]  # T^-1, 3 x 3
     from_wheelsets: tuple[tuple[float, ...], ...]  # T^-1 S_tw, 3 x 4
+    coupling: tuple[float, ...]  # K's front-rear blocks, row-major: K[0:2, 2:4] then K[2:4, 0:2]
+    yaw_creep: float  # -a_1 lambda / r_0 [m]
+    flange_load: float  # K_r sigma [N]
 
 
 def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.ndarray, f11_n: float, f22_n: float,
@@ -138,7 +141,11 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
         suspension=tuple(map(tuple, s.tolist())),
         rows=tuple(tuple(int(j) for j in np.flatnonzero(row)) for row in s),
         curvature_load=tuple(np.asarray(curvature_load, dtype=float).tolist()),
-        condensed=condensed, to_wheelsets=to_wheelsets, truck_inverse=inverse, from_wheelsets=from_wheelsets)
+        condensed=condensed, to_wheelsets=to_wheelsets, truck_inverse=inverse, from_wheelsets=from_wheelsets,
+        coupling=(condensed[0][2], condensed[0][3], condensed[1][2], condensed[1][3], condensed[2][0],
+                  condensed[2][1], condensed[3][0], condensed[3][1]),
+        yaw_creep=-float(p.half_gauge_m) * float(p.conicity) / float(p.wheel_radius_m),
+        flange_load=float(p.rail_lateral_stiffness_n_per_m) * float(p.flange_clearance_m))
 
 
 def _condensation(s: np.ndarray) -> tuple:
@@ -174,6 +181,8 @@ class Problem(NamedTuple):
     transfer: tuple  # N_o - N_i [N] (2)
     stiffness_load: tuple  # axle load of the gravitational stiffness, W or 0 [N] (2)
     gravity_terms: tuple  # W lambda / a_1 on x_a, -W lambda a_1 on psi_a, per wheelset (4, ``w`` order)
+    diagonal: tuple  # condensed diagonal plus the gravity terms (4)
+    creep_curvature: Any  # -a_1^2 / R [m]
     rhs: tuple  # right-hand side of (C-1)-(C-7) without the creep and flange terms (7)
     reduced_rhs: tuple  # r_w - S_wt T^-1 r_t (4)
     truck_part: tuple  # T^-1 r_t (3)
@@ -245,7 +254,8 @@ def problem(xp: Any, c: Constants, normal: tuple, truck_load: Any, truck_lateral
         f22=tuple(x[1] for x in creep), f23=tuple(x[2] for x in creep),
         wheel_capacity=tuple(c.mu * xp.maximum(n, 0.0) for n in normal),
         axle_capacity=(c.mu * axle_w[0], c.mu * axle_w[1]), transfer=transfer, stiffness_load=stiff,
-        gravity_terms=gravity, rhs=rhs, reduced_rhs=reduced, truck_part=truck_part)
+        gravity_terms=gravity, diagonal=tuple(c.condensed[i][i] + gravity[i] for i in range(4)),
+        creep_curvature=-c.a1 * c.a1 * curvature, rhs=rhs, reduced_rhs=reduced, truck_part=truck_part)
 
 
 def creep_sums(p: Problem, scale: tuple) -> tuple:
@@ -272,33 +282,59 @@ def creep_sums(p: Problem, scale: tuple) -> tuple:
             f11[2] * scale[2] + f11[3] * scale[3], f22[2] * scale[2] + f22[3] * scale[3])
 
 
-def solve_wheelsets(xp: Any, c: Constants, p: Problem, sums: tuple, config1: Any, config2: Any) -> tuple:
-    """Wheelset displacements ``(x_a1, psi_a1, x_a2, psi_a2)`` of the condensed equations for one flanging state.
+def wheelset_equations(c: Constants, p: Problem, sums: tuple) -> tuple:
+    """The condensed wheelset equations of one adhesion step, before the flange contacts.
 
     Each wheelset's 2 x 2 block is the condensed suspension plus
 
     .. math::
 
-        \\begin{pmatrix} W\\lambda/a_1 + K_r [c \\ne 0] & f_{22,o} + f_{22,i} \\\\
+        \\begin{pmatrix} W\\lambda/a_1 & f_{22,o} + f_{22,i} \\\\
         -(f_{11,o} + f_{11,i}) a_1\\lambda / r_0 & -W\\lambda a_1 \\end{pmatrix}, \\qquad
-        \\Delta r = \\begin{pmatrix} c K_r \\sigma \\\\ -(f_{11,o} + f_{11,i}) a_1^2 / R \\end{pmatrix}
-
-    (``c`` the flanging state: 1 outer rail, -1 inner, 0 none). The 4 x 4 system is solved by its 2 x 2 blocks
-    (the front wheelset eliminated through its inverse, the rear one from the Schur complement), then refined once
-    on its residual, which makes the solution as accurate as a pivoted elimination's (the suspension couples the
-    wheelsets almost rigidly in lateral translation, so the Schur complement cancels). A singular system gives
-    non-finite displacements (arrays) or :class:`ZeroDivisionError` (floats).
+        \\Delta r = \\begin{pmatrix} 0 \\\\ -(f_{11,o} + f_{11,i}) a_1^2 / R \\end{pmatrix}
 
     Parameters
     ----------
-    xp : SimpleNamespace
-        :data:`SCALAR` or :data:`ARRAY`.
     c : Constants
         The truck's constants.
     p : Problem
         The problem(s).
     sums : tuple of 4 columns
         :func:`creep_sums`.
+
+    Returns
+    -------
+    tuple of 12 columns
+        The front block ``a00, a01, a10, a11``, the rear block ``d00, d01, d10, d11`` and the right-hand side
+        ``b0 .. b3`` (``w`` order).
+
+    References
+    ----------
+    Report eqs. (C-4)-(C-7) (wheelset equations with creep and gravitational stiffness).
+    """
+    s11_1, s22_1, s11_2, s22_2 = sums
+    diagonal, k, rhs, yaw, curv = p.diagonal, c.condensed, p.reduced_rhs, c.yaw_creep, p.creep_curvature
+    return (diagonal[0], k[0][1] + s22_1, k[1][0] + yaw * s11_1, diagonal[1],
+            diagonal[2], k[2][3] + s22_2, k[3][2] + yaw * s11_2, diagonal[3],
+            rhs[0], rhs[1] + s11_1 * curv, rhs[2], rhs[3] + s11_2 * curv)
+
+
+def solve_wheelsets(c: Constants, equations: tuple, config1: Any, config2: Any) -> tuple:
+    """Wheelset displacements ``(x_a1, psi_a1, x_a2, psi_a2)`` of the condensed equations for one flanging state.
+
+    Flanging (``c`` = 1 outer rail, -1 inner, 0 none) adds :math:`K_r` to the wheelset's lateral stiffness and
+    :math:`c K_r \\sigma` to its right-hand side (eqs. C-6, C-7). The 4 x 4 system is solved by its 2 x 2 blocks
+    (the front wheelset eliminated through its inverse, the rear one from the Schur complement), then refined once on
+    its residual: the suspension couples the wheelsets almost rigidly in lateral translation, so the Schur complement
+    cancels, and the refinement makes the solution as accurate as a pivoted elimination's. A singular system gives
+    non-finite displacements (arrays) or :class:`ZeroDivisionError` (floats).
+
+    Parameters
+    ----------
+    c : Constants
+        The truck's constants.
+    equations : tuple of 12 columns
+        :func:`wheelset_equations`.
     config1, config2 : int or int array
         Flanging state of the front and rear axle.
 
@@ -309,48 +345,35 @@ def solve_wheelsets(xp: Any, c: Constants, p: Problem, sums: tuple, config1: Any
 
     References
     ----------
-    Report eqs. (C-4)-(C-7) (wheelset equations with creep, gravitational stiffness and flange contact);
-    Golub & Van Loan (2013), secs. 3.2.10 (block elimination) and 3.5.3 (iterative refinement).
+    Report eqs. (C-6), (C-7) (flange contact); Golub & Van Loan (2013), secs. 3.2.10 (block elimination) and
+    3.5.3 (iterative refinement).
     """
-    k, grav, rhs = c.condensed, p.gravity_terms, p.reduced_rhs
-    yaw, curv = -c.a1 * c.lam / c.r0, -c.a1 * c.a1 * p.curvature
-    s11_1, s22_1, s11_2, s22_2 = sums
-    a = (k[0][0] + grav[0] + c.kr * (config1 != 0), k[0][1] + s22_1, k[1][0] + yaw * s11_1, k[1][1] + grav[1])
-    d = (k[2][2] + grav[2] + c.kr * (config2 != 0), k[2][3] + s22_2, k[3][2] + yaw * s11_2, k[3][3] + grav[3])
-    u = (k[0][2], k[0][3], k[1][2], k[1][3])  # front rows, rear columns
-    v = (k[2][0], k[2][1], k[3][0], k[3][1])  # rear rows, front columns
-    b = (rhs[0] + config1 * (c.kr * c.sigma), rhs[1] + s11_1 * curv, rhs[2] + config2 * (c.kr * c.sigma),
-         rhs[3] + s11_2 * curv)
-    factors = _block_factors(a, d, u, v)
-    w = _block_solve(factors, b)
-    # one step of iterative refinement on the residual of the same equations
-    x1, psi1, x2, psi2 = w
-    residual = (b[0] - (a[0] * x1 + a[1] * psi1 + u[0] * x2 + u[1] * psi2),
-                b[1] - (a[2] * x1 + a[3] * psi1 + u[2] * x2 + u[3] * psi2),
-                b[2] - (v[0] * x1 + v[1] * psi1 + d[0] * x2 + d[1] * psi2),
-                b[3] - (v[2] * x1 + v[3] * psi1 + d[2] * x2 + d[3] * psi2))
-    dx1, dpsi1, dx2, dpsi2 = _block_solve(factors, residual)
+    a00, a01, a10, a11, d00, d01, d10, d11, b0, b1, b2, b3 = equations
+    a00, d00 = a00 + c.kr * (config1 != 0), d00 + c.kr * (config2 != 0)
+    b0, b2 = b0 + config1 * c.flange_load, b2 + config2 * c.flange_load
+    u00, u01, u10, u11, v00, v01, v10, v11 = c.coupling
+    det_a = a00 * a11 - a01 * a10
+    x00, x01 = (a11 * u00 - a01 * u10) / det_a, (a11 * u01 - a01 * u11) / det_a
+    x10, x11 = (a00 * u10 - a10 * u00) / det_a, (a00 * u11 - a10 * u01) / det_a
+    e00, e01 = d00 - (v00 * x00 + v01 * x10), d01 - (v00 * x01 + v01 * x11)
+    e10, e11 = d10 - (v10 * x00 + v11 * x10), d11 - (v10 * x01 + v11 * x11)
+    factors = (a00, a01, a10, a11, det_a, x00, x01, x10, x11, v00, v01, v10, v11, e00, e01, e10, e11,
+               e00 * e11 - e01 * e10)
+    x1, psi1, x2, psi2 = _substitute(factors, b0, b1, b2, b3)
+    dx1, dpsi1, dx2, dpsi2 = _substitute(factors, b0 - (a00 * x1 + a01 * psi1 + u00 * x2 + u01 * psi2),
+                                         b1 - (a10 * x1 + a11 * psi1 + u10 * x2 + u11 * psi2),
+                                         b2 - (v00 * x1 + v01 * psi1 + d00 * x2 + d01 * psi2),
+                                         b3 - (v10 * x1 + v11 * psi1 + d10 * x2 + d11 * psi2))
     return x1 + dx1, psi1 + dpsi1, x2 + dx2, psi2 + dpsi2
 
 
-def _block_factors(a: tuple, d: tuple, u: tuple, v: tuple) -> tuple:
-    """Block LU factors of ``[[A, U], [V, D]]`` (2 x 2 blocks, row-major tuples): ``A``, its determinant,
-    :math:`A^{-1} U` and the Schur complement :math:`E = D - V A^{-1} U` with its determinant."""
-    det_a = a[0] * a[3] - a[1] * a[2]
-    x = ((a[3] * u[0] - a[1] * u[2]) / det_a, (a[3] * u[1] - a[1] * u[3]) / det_a,
-         (a[0] * u[2] - a[2] * u[0]) / det_a, (a[0] * u[3] - a[2] * u[1]) / det_a)
-    e = (d[0] - (v[0] * x[0] + v[1] * x[2]), d[1] - (v[0] * x[1] + v[1] * x[3]),
-         d[2] - (v[2] * x[0] + v[3] * x[2]), d[3] - (v[2] * x[1] + v[3] * x[3]))
-    return a, det_a, x, v, e, e[0] * e[3] - e[1] * e[2]
-
-
-def _block_solve(factors: tuple, b: tuple) -> tuple:
-    """The solution of the factored 4 x 4 system for the right-hand side ``b``."""
-    a, det_a, x, v, e, det_e = factors
-    y0, y1 = (a[3] * b[0] - a[1] * b[1]) / det_a, (a[0] * b[1] - a[2] * b[0]) / det_a
-    h0, h1 = b[2] - (v[0] * y0 + v[1] * y1), b[3] - (v[2] * y0 + v[3] * y1)
-    x2, psi2 = (e[3] * h0 - e[1] * h1) / det_e, (e[0] * h1 - e[2] * h0) / det_e
-    return y0 - (x[0] * x2 + x[1] * psi2), y1 - (x[2] * x2 + x[3] * psi2), x2, psi2
+def _substitute(factors: tuple, r0: Any, r1: Any, r2: Any, r3: Any) -> tuple:
+    """The solution of the block-factored 4 x 4 system of :func:`solve_wheelsets` for a right-hand side."""
+    a00, a01, a10, a11, det_a, x00, x01, x10, x11, v00, v01, v10, v11, e00, e01, e10, e11, det_e = factors
+    y0, y1 = (a11 * r0 - a01 * r1) / det_a, (a00 * r1 - a10 * r0) / det_a
+    h0, h1 = r2 - (v00 * y0 + v01 * y1), r3 - (v10 * y0 + v11 * y1)
+    x2, psi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
+    return y0 - (x00 * x2 + x01 * psi2), y1 - (x10 * x2 + x11 * psi2), x2, psi2
 
 
 def consistent(xp: Any, c: Constants, x1: Any, x2: Any, config1: Any, config2: Any) -> Any:
@@ -635,10 +658,10 @@ def outputs(xp: Any, c: Constants, p: Problem, w: tuple, scale: tuple, config1: 
                                                                                  strict=True))
     # the full equations: the wheel/rail terms of each wheelset's two rows, the creep and flange parts of the right
     sums = creep_sums(p, scale)
-    yaw, curv, grav = -c.a1 * c.lam / c.r0, -c.a1 * c.a1 * p.curvature, p.gravity_terms
+    yaw, curv, grav = c.yaw_creep, p.creep_curvature, p.gravity_terms
     extra = ((grav[0] + c.kr * (config1 != 0)) * q[0], sums[1] * q[1], yaw * sums[0] * q[0], grav[1] * q[1],
              (grav[2] + c.kr * (config2 != 0)) * q[2], sums[3] * q[3], yaw * sums[2] * q[2], grav[3] * q[3])
-    rhs = (p.rhs[0] + config1 * (c.kr * c.sigma), p.rhs[1] + sums[0] * curv, p.rhs[2] + config2 * (c.kr * c.sigma),
+    rhs = (p.rhs[0] + config1 * c.flange_load, p.rhs[1] + sums[0] * curv, p.rhs[2] + config2 * c.flange_load,
            p.rhs[3] + sums[2] * curv, *p.rhs[4:])
     residual = zero
     for i in range(7):

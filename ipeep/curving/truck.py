@@ -692,9 +692,10 @@ class TruckModel:
         """The wheelset displacements of the first consistent flanging configuration: ``first`` (the previous
         step's), then the others in :data:`~ipeep.curving.equilibrium.FLANGE_ORDER`."""
         c = self.constants
+        equations = eq.wheelset_equations(c, p, sums)
         for config in _TRIALS[first]:
             try:
-                w = eq.solve_wheelsets(eq.SCALAR, c, p, sums, *config)
+                w = eq.solve_wheelsets(c, equations, *config)
             except ZeroDivisionError:  # singular equations: not a solution
                 continue
             if eq.consistent(eq.SCALAR, c, w[0], w[2], *config):
@@ -857,19 +858,20 @@ class TruckModel:
         order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
         found."""
         c = self.constants
-        w = eq.solve_wheelsets(eq.ARRAY, c, p, sums, *first)
+        equations = eq.wheelset_equations(c, p, sums)
+        w = eq.solve_wheelsets(c, equations, *first)
         ok = eq.consistent(eq.ARRAY, c, w[0], w[2], *first)
         if ok.all():
             return w, first, ok
         w, config = [x.copy() for x in w], [x.copy() for x in first]
         rest = np.flatnonzero(~ok)
-        sub, sub_sums = _take(p, rest), tuple(s[rest] for s in sums)
+        sub = tuple(x[rest] for x in equations)
         open_ = np.ones(rest.size, dtype=bool)
         for k1, k2 in eq.FLANGE_ORDER:
             trial = open_ & ((first[0][rest] != k1) | (first[1][rest] != k2))
             if not trial.any():
                 continue
-            wk = eq.solve_wheelsets(eq.ARRAY, c, sub, sub_sums, k1, k2)
+            wk = eq.solve_wheelsets(c, sub, k1, k2)
             good = trial & eq.consistent(eq.ARRAY, c, wk[0], wk[2], k1, k2)
             rows = rest[good]
             for out, value in zip(w, wk, strict=True):
