@@ -113,6 +113,32 @@ def output_file_callback(value: Path | None) -> Path | None:
     return value
 
 
+def output_folder_callback(value: Path | None) -> Path | None:
+    """Check a folder option for loose output files (``--plot DIR``) when the command line is read
+    (:func:`ipeep.io.output.claim_output_folder_files`)."""
+    if value is not None:
+        from ipeep.io.output import claim_output_folder_files
+
+        try:
+            claim_output_folder_files(value)
+        except OutputError as exc:
+            raise typer.BadParameter(str(exc.problems[0])) from None
+    return value
+
+
+def output_folder_option(flag: str, help: str) -> Any:
+    """The type of a folder option for loose output files, checked by :func:`output_folder_callback`.
+
+    Parameters
+    ----------
+    flag : str
+        The option, e.g. ``"--plot"``.
+    help : str
+        Its help text.
+    """
+    return Annotated[Path | None, typer.Option(flag, help=help, callback=output_folder_callback)]
+
+
 def output_file_option(flag: str, help: str) -> Any:
     """The type of an output file option ``flag``, checked by :func:`output_file_callback`.
 

@@ -21,7 +21,16 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_file_option
+from ipeep.cliutil import (
+    JsonOption,
+    Units,
+    UnitsOption,
+    command,
+    console,
+    load_as,
+    output_file_option,
+    output_folder_option,
+)
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
@@ -163,7 +172,7 @@ def cli(
     = None,
     xlsx_path: output_file_option("--xlsx", "write an Excel workbook: the table and one sheet per train's "
                                             "trajectory") = None,
-    plot_dir: Annotated[Path | None, typer.Option("--plot", help="write overlaid plots (PNG) into DIR")] = None,
+    plot_dir: output_folder_option("--plot", "write overlaid plots (PNG) into DIR") = None,
     step: Annotated[float, typer.Option("--step", help="nominal time step [s] at the speed limit")] = DEFAULT_STEP_S,
     units: UnitsOption = Units.us,
     civil_only: Annotated[bool, typer.Option("--civil-only", help="ignore the appendix-B curve speeds")] = False,

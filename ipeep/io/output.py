@@ -47,6 +47,7 @@ them, the safe side)."""
 MAX_HASHED_BYTES = 1 << 30
 """An existing output file larger than this is refused without being read."""
 _CLAIMED: set[str] = set()
+_CLAIMED_FOLDERS: set[str] = set()
 
 
 def written_record() -> Path:
@@ -109,6 +110,29 @@ def claim_output_file(path: str | Path) -> Path:
     return path
 
 
+def claim_output_folder_files(folder: str | Path) -> Path:
+    """Check a folder named by the user for loose output files (``--plot DIR``): it must be a folder or not exist,
+    and each file ipeep later writes directly in it is refused if it exists and ipeep did not write it
+    (:func:`claim_output_file`), and recorded once written.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder.
+
+    Raises
+    ------
+    OutputError
+        The path is a file, or the folder cannot be written.
+    """
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise OutputError("is a file; name a folder for the plots", file=str(folder))
+    _check_writable_parent(folder / "x")
+    _CLAIMED_FOLDERS.add(str(folder.absolute()))
+    return folder
+
+
 def _record(path: Path, data: bytes) -> None:
     """Remember that ipeep wrote ``data`` to a claimed ``path``; a record that cannot be written is skipped (the
     file is then refused next time, never lost)."""
@@ -136,6 +160,8 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
         space, file too large); the message names the path.
     """
     path = Path(path)
+    if str(path.absolute().parent) in _CLAIMED_FOLDERS:
+        claim_output_file(path)
     check_output_file(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

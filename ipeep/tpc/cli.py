@@ -9,7 +9,16 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_file_option
+from ipeep.cliutil import (
+    JsonOption,
+    Units,
+    UnitsOption,
+    command,
+    console,
+    load_as,
+    output_file_option,
+    output_folder_option,
+)
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
 from ipeep.units import display, display_intensity, parse_quantity
@@ -27,8 +36,8 @@ def run(
     csv_path: output_file_option("--csv", "write the trajectory (SI columns) to PATH") = None,
     every: Annotated[str | None, typer.Option("--every", help="with --csv: rows every N s or N m, e.g. '1 s' or "
                                                               "'100 m' (default the integrator's nodes)")] = None,
-    plot_dir: Annotated[Path | None, typer.Option("--plot", help="write speed, power, capability and energy "
-                                                                 "plots (PNG) into DIR")] = None,
+    plot_dir: output_folder_option("--plot", "write speed, power, capability and energy plots (PNG) into DIR")
+    = None,
     step: Annotated[float, typer.Option("--step", help="nominal time step [s] at the speed limit")] = 2.0,
     units: UnitsOption = Units.us,
     civil_only: Annotated[bool, typer.Option("--civil-only", help="ignore the appendix-B curve speeds")] = False,

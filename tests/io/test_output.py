@@ -245,3 +245,22 @@ def test_the_record_of_written_files_is_bounded_and_keeps_the_newest(tmp_path, m
     output.claim_output_file(paths[-1])  # remembered: may be replaced
     with pytest.raises(OutputError, match="was not written by ipeep"):
         output.claim_output_file(paths[0])  # forgotten: refused, never lost
+
+
+def test_plots_into_a_user_folder_keep_the_users_files(tmp_path):
+    """--plot DIR: a file of the user's under a name ipeep would write is refused (exit 2) and kept; ipeep's own
+    plots are replaced on the next run."""
+    from typer.testing import CliRunner
+
+    from ipeep.cli import app
+
+    folder = tmp_path / "plots"
+    args = ["run", "metroliner", "nec-washington-new-york", "--plot", str(folder)]
+    assert CliRunner().invoke(app, args).exit_code == 0
+    names = sorted(p.name for p in folder.iterdir())
+    assert names and CliRunner().invoke(app, args).exit_code == 0  # its own plots: replaced
+    mine = folder / names[0]
+    mine.write_bytes(b"my figure")
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2 and "was not written by ipeep" in result.output
+    assert mine.read_bytes() == b"my figure"
