@@ -216,9 +216,9 @@ def input_path(arg: str | Path, folder: str = "") -> Path:
 
 def load_as(path: Path | str, model: type) -> Any:
     """Load a file (or a bundled file by name, see :func:`input_path`) and check it holds the expected kind."""
-    from ipeep.io.loader import load
+    from ipeep.io.loader import bundled_folder, load
 
-    path = input_path(path, f"{model.__name__.lower()}s")
+    path = input_path(path, bundled_folder(model))
     obj = load(path)
     if not isinstance(obj, model):
         raise InputError(f"holds a {type(obj).__name__.lower()}, but a {model.__name__.lower()} is expected",

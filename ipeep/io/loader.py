@@ -278,16 +278,27 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
         raise InputError("document is nested too deeply", file=file) from None
 
 
-INPUT_KINDS = {"trainset": ("ipeep.model.trainset", "Trainset"), "corridor": ("ipeep.model.corridor", "Corridor"),
-               "study": ("ipeep.model.study", "Study"), "vehicle": ("ipeep.model.vehicle", "Vehicle"),
-               "sweep": ("ipeep.model.sweep", "SweepPlan")}
-"""Every input kind a file may declare with ``kind:`` and the module and class of its schema, imported when a
-file of that kind is read (a run builds the trainset and corridor schemas only)."""
+INPUT_KINDS = {"trainset": ("ipeep.model.trainset", "Trainset", "trainsets"),
+               "corridor": ("ipeep.model.corridor", "Corridor", "corridors"),
+               "study": ("ipeep.model.study", "Study", "studies"),
+               "vehicle": ("ipeep.model.vehicle", "Vehicle", "vehicles"),
+               "sweep": ("ipeep.model.sweep", "SweepPlan", "sweeps")}
+"""Every input kind a file may declare with ``kind:``: the module and class of its schema, imported when a file
+of that kind is read (a run builds the trainset and corridor schemas only), and the bundled folder of its
+files."""
+
+
+def bundled_folder(model: type[BaseModel] | None) -> str:
+    """The bundled folder of a schema's files (``"studies"`` for :class:`~ipeep.model.study.Study`); empty for
+    None or a schema that is not an input kind."""
+    if model is None:
+        return ""
+    return next((folder for _, name, folder in INPUT_KINDS.values() if name == model.__name__), "")
 
 
 def input_model(kind: str) -> type[BaseModel]:
     """The schema of an input kind (a key of :data:`INPUT_KINDS`)."""
-    module, name = INPUT_KINDS[kind]
+    module, name, _ = INPUT_KINDS[kind]
     return getattr(import_module(module), name)
 
 
@@ -368,7 +379,7 @@ def load(path: str | Path, model: type[BaseModel] | None = None) -> BaseModel:
         holds its nominal value; :mod:`ipeep.uncertainty.inputs` keeps the uncertainty). Relative file
         references inside a study are resolved by :func:`ipeep.io.study.load_study`.
     """
-    path = find_input(path, f"{model.__name__.lower()}s" if model is not None else "")
+    path = find_input(path, bundled_folder(model))
     data = load_document(path)
     obj = parse(data, model, file=str(path))
     from ipeep.uncertainty.inputs import check_stated_uncertainties

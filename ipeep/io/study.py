@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ipeep.errors import InputError, Problem
-from ipeep.io.loader import load, resolve_reference
+from ipeep.io.loader import bundled_folder, find_input, load, resolve_reference
 from ipeep.model import Corridor, Study, Trainset
 
 
@@ -36,14 +36,14 @@ def load_study(path: str | Path) -> LoadedStudy:
     InputError
         The study or any file it names is missing or invalid; each problem names its file.
     """
-    path = Path(path)
+    path = find_input(path, "studies")
     study = load(path, Study)
     base = path.parent
     problems: list[Problem] = []
     files: dict[str, Path] = {}
 
     def resolve(rel: str, model: type, field: str):
-        target = resolve_reference(base, rel, f"{model.__name__.lower()}s").resolve()
+        target = resolve_reference(base, rel, bundled_folder(model)).resolve()
         if not target.exists():
             problems.append(Problem(f"names {rel!r}, which does not exist ({target}) and is not the name of a "
                                     "bundled file", field, str(path)))

@@ -171,3 +171,18 @@ def test_loader_and_sweep_plan_do_not_import_each_other():
             "print(any(m.startswith('ipeep.sweep') for m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_a_bundled_study_loads_by_name_from_python_with_its_bundled_files(tmp_path, monkeypatch):
+    """``ipeep.load_study("la-san-diego")`` as ``ipeep review la-san-diego``: the bundled study, its references
+    resolved beside it (not in the working folder); ``ipeep.load(name, Study)`` looks in the studies folder."""
+    import ipeep
+    from ipeep.data import path as bundled
+    from ipeep.io.loader import load
+    from ipeep.model.study import Study
+
+    monkeypatch.chdir(tmp_path)
+    loaded = ipeep.load_study("la-san-diego")
+    assert loaded.path == bundled("studies/la-san-diego.yaml")
+    assert all(p.is_relative_to(bundled("studies/la-san-diego.yaml").parents[1]) for p in loaded.files.values())
+    assert isinstance(load("nec", Study), Study)
