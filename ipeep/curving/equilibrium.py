@@ -17,7 +17,7 @@ suspension matrix (``x_t, psi_t, phi_t``) carries no wheel/rail term, so it is e
 
 with ``w = (x_a1, psi_a1, x_a2, psi_a2)`` and ``D`` the wheel/rail terms (creep, gravitational stiffness,
 flange contact), which act on each wheelset's own two equations. The constant matrices are computed in exact
-rational arithmetic and rounded once (the truck block is stiff and ``S_ww - S_wt T^{-1} S_tw`` nearly singular, so
+(integer) arithmetic and rounded once (the truck block is stiff and ``S_ww - S_wt T^{-1} S_tw`` nearly singular, so
 floating-point products would cancel), and the 4 x 4 system left is solved by its 2 x 2 blocks with one step of
 iterative refinement.
 
@@ -30,7 +30,6 @@ Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10); G. H. Golub and C. F. Van Loa
 from __future__ import annotations
 
 import math
-from fractions import Fraction
 from types import SimpleNamespace
 from typing import Any, NamedTuple
 
@@ -149,19 +148,28 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
 
 
 def _condensation(s: np.ndarray) -> tuple:
-    """:math:`S_{ww} - S_{wt} T^{-1} S_{tw}`, :math:`S_{wt} T^{-1}`, :math:`T^{-1}` and :math:`T^{-1} S_{tw}` in exact
-    rational arithmetic from the floating-point suspension matrix, each rounded once to the nearest float."""
-    f = [[Fraction(x) for x in row] for row in s.tolist()]
-    (a, b, c), (d, e, g), (h, k, m) = ([f[i][j] for j in _T] for i in _T)
-    det = a * (e * m - g * k) - b * (d * m - g * h) + c * (d * k - e * h)
-    inverse = [[(e * m - g * k) / det, (c * k - b * m) / det, (b * g - c * e) / det],
-               [(g * h - d * m) / det, (a * m - c * h) / det, (c * d - a * g) / det],
-               [(d * k - e * h) / det, (b * h - a * k) / det, (a * e - b * d) / det]]
-    to_w = [[sum(f[i][_T[n]] * inverse[n][j] for n in range(3)) for j in range(3)] for i in _W]
-    from_w = [[sum(inverse[i][n] * f[_T[n]][j] for n in range(3)) for j in _W] for i in range(3)]
-    condensed = [[f[i][j] - sum(to_w[r][n] * f[_T[n]][j] for n in range(3)) for j in _W] for r, i in enumerate(_W)]
-    return tuple(tuple(tuple(float(x) for x in row) for row in matrix)
-                 for matrix in (condensed, to_w, inverse, from_w))
+    """:math:`S_{ww} - S_{wt} T^{-1} S_{tw}`, :math:`S_{wt} T^{-1}`, :math:`T^{-1}` and :math:`T^{-1} S_{tw}`, exact.
+
+    Every float is an integer over a power of two, so with all entries over a common power ``D`` the four
+    matrices are integer polynomials over ``D det T`` (the inverse is the adjugate over the determinant); each is
+    computed in Python's integers and rounded once to the nearest float (``int / int`` rounds correctly).
+    """
+    ratios = [[x.as_integer_ratio() for x in row] for row in s.tolist()]
+    scale = max(den for row in ratios for _, den in row)
+    m = [[num * (scale // den) for num, den in row] for row in ratios]
+    (a, b, c), (d, e, g), (h, k, l_) = ([m[i][j] for j in _T] for i in _T)
+    adj = [[e * l_ - g * k, c * k - b * l_, b * g - c * e],
+           [g * h - d * l_, a * l_ - c * h, c * d - a * g],
+           [d * k - e * h, b * h - a * k, a * e - b * d]]
+    det = a * adj[0][0] + b * adj[1][0] + c * adj[2][0]
+    to_w = [[sum(m[i][_T[n]] * adj[n][j] for n in range(3)) for j in range(3)] for i in _W]
+    from_w = [[sum(adj[i][n] * m[_T[n]][j] for n in range(3)) for j in _W] for i in range(3)]
+    condensed = [[m[i][j] * det - sum(to_w[r][n] * m[_T[n]][j] for n in range(3)) for j in _W]
+                 for r, i in enumerate(_W)]
+    return (tuple(tuple(x / (scale * det) for x in row) for row in condensed),
+            tuple(tuple(x / det for x in row) for row in to_w),
+            tuple(tuple(scale * x / det for x in row) for row in adj),
+            tuple(tuple(x / det for x in row) for row in from_w))
 
 
 class Problem(NamedTuple):

@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from ipeep.curving.params import curving_params_from_model
-from ipeep.curving.truck import WIND_PRESSURE_PA, CurvingResult, TruckModel, TruckParams
+from ipeep.curving.truck import WIND_PRESSURE_PA, CurvingResult, TruckModel, TruckParams, truck_model
 from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
@@ -248,17 +248,24 @@ def evaluate_criteria(results: tuple[CurvingResult, ...], params: TruckParams, *
     ----------
     Report sec. 2.5, criteria a-d.
     """
-    lateral = np.array([r.lateral_n for r in results])[:, None, :]
-    vertical = np.array([r.vertical_n for r in results])[:, None, :]
-    c = criteria_arrays(lateral, vertical, results[0].static_wheel_load_n, np.array([results[0].radius_m]), params,
-                        rail=rail, ties=ties)
-    trucks = ["leading" if r.leading else "trailing" for r in results]
-    out = []
-    for k, name in enumerate(CRITERIA):
-        places = _SIDE_NAMES if name == "truck_side_l_over_v" else _WHEEL_NAMES
-        out.append(Criterion(name, float(c.value[k, 0]), float(c.limit[k, 0]), float(c.utilisation[k, 0]),
-                             trucks[c.truck[k, 0]], places[c.where[k, 0]]))
-    return tuple(out)
+    return _criteria_of([[r] for r in results], params, rail=rail, ties=ties)[0]
+
+
+def _criteria_of(trucks: list[list[CurvingResult]], params: TruckParams, *, rail: str, ties: str) \
+        -> list[tuple[Criterion, ...]]:
+    """:func:`evaluate_criteria` of many problems in one :func:`criteria_arrays` call: ``trucks[t][k]`` is truck
+    ``t`` solved on problem ``k``."""
+    lateral = np.array([[r.lateral_n for r in truck] for truck in trucks])
+    vertical = np.array([[r.vertical_n for r in truck] for truck in trucks])
+    first = trucks[0]
+    c = criteria_arrays(lateral, vertical, first[0].static_wheel_load_n, np.array([r.radius_m for r in first]),
+                        params, rail=rail, ties=ties)
+    names = ["leading" if truck[0].leading else "trailing" for truck in trucks]
+    value, limit, use = c.value.tolist(), c.limit.tolist(), c.utilisation.tolist()
+    truck, where = c.truck.tolist(), c.where.tolist()
+    places = [_SIDE_NAMES if name == "truck_side_l_over_v" else _WHEEL_NAMES for name in CRITERIA]
+    return [tuple(Criterion(name, value[i][k], limit[i][k], use[i][k], names[truck[i][k]], places[i][where[i][k]])
+                  for i, name in enumerate(CRITERIA)) for k in range(len(first))]
 
 
 @dataclass(frozen=True)
@@ -455,21 +462,23 @@ def assess_curves(vehicle: Vehicle | TruckParams, radii_m, superelevations_m, sp
 
     params = _params(vehicle, corridor, load_factor) if models is None else models[0].params
     if models is None:
-        models = (TruckModel(params, leading=True), TruckModel(params, leading=False))
+        models = (truck_model(params, leading=True), truck_model(params, leading=False))
     pressure = wind_pressure_pa if wind else 0.0
     solved = [m.solve_many(radii_m, superelevations_m, speeds_m_per_s, wind_pressure_pa=pressure,
                            buff_force_n=buff_force_n, active_roll_rad=active_roll_rad) for m in models]
+    for results in zip(*solved, strict=True):
+        for r in results:
+            if isinstance(r, ConvergenceError):
+                raise r
+    criteria = _criteria_of(solved, params, rail=rail, ties=ties)
     transitions = [None] * len(solved[0]) if transitions_m is None else list(transitions_m)
     out = []
     for k, (radius, cant, speed, transition) in enumerate(zip(radii_m, superelevations_m, speeds_m_per_s,
                                                               transitions, strict=True)):
         results = tuple(s[k] for s in solved)
-        for r in results:
-            if isinstance(r, ConvergenceError):
-                raise r
         out.append(SafetyAssessment(
             radius_m=radius, superelevation_m=cant, speed_m_per_s=speed, unbalance_m=results[0].unbalance_m,
-            rail=rail, ties=ties, wind=wind, criteria=evaluate_criteria(results, params, rail=rail, ties=ties),
+            rail=rail, ties=ties, wind=wind, criteria=criteria[k],
             results=results, modern=modern_checks(results, params, results[0].unbalance_m),
             comfort_on_curve=None if transition is None or not speed > 0 else curve_transition_comfort(
                 params, radius, cant, speed, transition, active_roll_rad=active_roll_rad)))

@@ -9,7 +9,7 @@ import numpy as np
 
 from ipeep.curves.unbalance import unbalance_speed
 from ipeep.curving.safety import CRITERIA, _params, criteria_arrays
-from ipeep.curving.truck import WIND_PRESSURE_PA, TruckModel
+from ipeep.curving.truck import WIND_PRESSURE_PA, truck_model
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
@@ -120,7 +120,7 @@ def safety_map(vehicle: Vehicle, radii_m: np.ndarray, unbalances_m: np.ndarray |
     gauge = params.gauge
     axis = "unbalance" if unbalances_m is not None else "speed"
     column = np.atleast_1d(np.asarray(unbalances_m if unbalances_m is not None else speeds_m_per_s, dtype=float))
-    models = (TruckModel(params, leading=True), TruckModel(params, leading=False))
+    models = (truck_model(params, leading=True), truck_model(params, leading=False))
     shape = (radii.size, column.size)
     if axis == "unbalance":
         speed = np.asarray(unbalance_speed(radii[:, None], superelevation_m, column[None, :], gauge), dtype=float)

@@ -950,8 +950,24 @@ def _columns(radii_m, superelevations_m, speeds_m_per_s) -> tuple[np.ndarray, np
 
 
 @lru_cache(maxsize=64)
-def _model(params: TruckParams, leading: bool) -> TruckModel:
-    """The truck model of :func:`solve_truck`, built once per parameter set (models are never changed)."""
+def truck_model(params: TruckParams, leading: bool = True) -> TruckModel:
+    """The :class:`TruckModel` of a truck, built once per parameter set and kept (a model is never changed).
+
+    Parameters
+    ----------
+    params : TruckParams
+        Truck parameters.
+    leading : bool
+        Leading (``b_4 > 0``) or trailing truck.
+
+    Returns
+    -------
+    TruckModel
+
+    References
+    ----------
+    Report appendix C, eqs. (C-1)-(C-7) (the model assembled).
+    """
     return TruckModel(params, leading=leading)
 
 
@@ -1025,7 +1041,7 @@ def solve_truck(params: TruckParams, radius_m: float, superelevation_m: float, s
     ----------
     Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
     """
-    return _model(params, leading).solve(
+    return truck_model(params, leading).solve(
         radius_m, superelevation_m, speed_m_per_s, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
         active_roll_rad=active_roll_rad, yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
         gravitational_stiffness=gravitational_stiffness)
