@@ -4,9 +4,9 @@ the safety criteria and safety maps."""
 from ipeep._lazy import lazy_exports
 
 __getattr__, __dir__, __all__ = lazy_exports(__name__, {
-    "contact": ("ContactPatch", "hertz_contact", "kalker_coefficients"),
+    "contact": ("ContactPatch", "hertz_contact", "kalker_coefficients", "nadal_limit"),
     "params": ("curving_params_from_model",),
-    "safety": ("Criterion", "SafetyAssessment", "assess_curves", "assess_curving", "nadal_limit"),
+    "safety": ("Criterion", "SafetyAssessment", "assess_curves", "assess_curving"),
     "sweep": ("SafetyMap", "safety_map"),
     "truck": ("CurvingResult", "TruckModel", "TruckParams", "solve_truck"),
 })

@@ -1,4 +1,5 @@
-"""Wheel/rail contact: Hertz's contact ellipse and Kalker's linear creep coefficients (sec. 2.5, appendix C).
+"""Wheel/rail contact: Hertz's contact ellipse, Kalker's linear creep coefficients and Nadal's flange-climb limit
+(sec. 2.5, appendix C).
 
 The report takes its creep coefficients "as a function of wheel radius and wheel load as established by
 Kalker" and halves them for contaminated rail. The coefficients of Kalker's linear theory are
@@ -264,3 +265,28 @@ def hertz_contact(wheel_radius_m: float, rail_crown_radius_m: float, wheel_load_
         c11=c11, c22=c22, c23=c23,
         f11_n=g_mod * a * b * c11, f22_n=g_mod * a * b * c22, f23_nm=g_mod * (a * b) ** 1.5 * c23,
     )
+
+
+def nadal_limit(flange_angle_rad: float, friction_coefficient: float) -> float:
+    """Nadal's single-wheel L/V limit for flange climb [-].
+
+    .. math:: \\left(\\frac{L}{V}\\right)_{max} = \\frac{\\tan\\delta - \\mu}{1 + \\mu\\tan\\delta}
+
+    Parameters
+    ----------
+    flange_angle_rad : float
+        Flange contact angle :math:`\\delta` [rad].
+    friction_coefficient : float
+        Flange/rail friction coefficient :math:`\\mu` [-].
+
+    Returns
+    -------
+    float
+        Largest wheel L/V before flange climb [-].
+
+    References
+    ----------
+    Nadal (1896); report sec. 2.5 (wheel-climb criterion).
+    """
+    t = math.tan(flange_angle_rad)
+    return (t - friction_coefficient) / (1.0 + friction_coefficient * t)

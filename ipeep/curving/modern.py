@@ -40,7 +40,7 @@ References
 .. [2] H. Weinstock, "Wheel climb derailment criteria for evaluation of rail vehicle safety", ASME paper
    84-WA/RT-1 (1984): the sum of the L/V magnitudes of the two wheels of an axle against the Nadal limit of
    the flanging wheel plus the friction coefficient of the other.
-.. [3] M. J. Nadal (1896), for the single-wheel limit (:func:`ipeep.curving.safety.nadal_limit`).
+.. [3] M. J. Nadal (1896), for the single-wheel limit (:func:`ipeep.curving.contact.nadal_limit`).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ from typing import Literal
 
 import numpy as np
 
-from ipeep.curving.safety import nadal_limit
+from ipeep.curving.contact import nadal_limit
 from ipeep.curving.truck import CurvingResult, TruckParams, body_loads, cant_angle
 from ipeep.errors import InputError
 from ipeep.units import G0_M_PER_S2, LBF_N

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
+from ipeep.curving.contact import nadal_limit
 from ipeep.curving.params import curving_params_from_model
 from ipeep.curving.truck import WIND_PRESSURE_PA, CurvingResult, TruckModel, TruckParams, truck_model
 from ipeep.errors import ConvergenceError, InputError
@@ -43,31 +44,6 @@ if TYPE_CHECKING:
 LOAD_RATIO_LIMIT = 0.4
 WHEEL_L_OVER_V_LIMIT = 1.0
 CRITERIA = ("load_ratio", "wheel_l_over_v", "nadal", "truck_side_l_over_v", "track_shift")
-
-
-def nadal_limit(flange_angle_rad: float, friction_coefficient: float) -> float:
-    """Nadal's single-wheel L/V limit for flange climb [-].
-
-    .. math:: \\left(\\frac{L}{V}\\right)_{max} = \\frac{\\tan\\delta - \\mu}{1 + \\mu\\tan\\delta}
-
-    Parameters
-    ----------
-    flange_angle_rad : float
-        Flange contact angle :math:`\\delta` [rad].
-    friction_coefficient : float
-        Flange/rail friction coefficient :math:`\\mu` [-].
-
-    Returns
-    -------
-    float
-        Largest wheel L/V before flange climb [-].
-
-    References
-    ----------
-    Nadal (1896); report sec. 2.5 (wheel-climb criterion).
-    """
-    t = math.tan(flange_angle_rad)
-    return (t - friction_coefficient) / (1.0 + friction_coefficient * t)
 
 
 def truck_side_limit(static_wheel_load_n: float) -> float:
