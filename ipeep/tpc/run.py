@@ -423,6 +423,7 @@ class _Setup:
         self.elevation = elevation_profile(corridor)
         self.curvature = curvature_profile(corridor)
         self.grade_n, self.curve_n = self.profile_forces(self.nodes)
+        self.forces = self.grade_n + self.curve_n
         mean_h = self.elevation.mean_over(np.array([self.start_m, self.end_m]), length)
         self.pe_reduction_j = potential_energy_reduction(self.cap.mass_kg, float(mean_h[0]), float(mean_h[1]))
         index = np.searchsorted(self.nodes, [st.position for st in stops])
@@ -459,7 +460,7 @@ class _Setup:
 
     def run(self, coast_ratio: float, cruise_m_per_s: float) -> Run:
         node_caps = np.minimum(self.node_caps, cruise_m_per_s) if math.isfinite(cruise_m_per_s) else self.node_caps
-        forces = self.grade_n + self.curve_n
+        forces = self.forces
         env, starts = envelope(self.nodes, node_caps, forces, self.cap, coast_ratio, self.station_places)
         nodes, env, forces, origin = insert_brake_starts(self.nodes, env, forces, starts)
         s, v, source = forward(nodes, env, forces, self.cap, self.station_places)
