@@ -113,6 +113,32 @@ def output_file_callback(value: Path | None) -> Path | None:
     return value
 
 
+def output_folder_callback(value: Path | None) -> Path | None:
+    """Check a folder option for loose output files (``--plot DIR``) when the command line is read
+    (:func:`ipeep.io.output.claim_output_folder_files`)."""
+    if value is not None:
+        from ipeep.io.output import claim_output_folder_files
+
+        try:
+            claim_output_folder_files(value)
+        except OutputError as exc:
+            raise typer.BadParameter(str(exc.problems[0])) from None
+    return value
+
+
+def output_folder_option(flag: str, help: str) -> Any:
+    """The type of a folder option for loose output files, checked by :func:`output_folder_callback`.
+
+    Parameters
+    ----------
+    flag : str
+        The option, e.g. ``"--plot"``.
+    help : str
+        Its help text.
+    """
+    return Annotated[Path | None, typer.Option(flag, help=help, callback=output_folder_callback)]
+
+
 def output_file_option(flag: str, help: str) -> Any:
     """The type of an output file option ``flag``, checked by :func:`output_file_callback`.
 
@@ -190,9 +216,9 @@ def input_path(arg: str | Path, folder: str = "") -> Path:
 
 def load_as(path: Path | str, model: type) -> Any:
     """Load a file (or a bundled file by name, see :func:`input_path`) and check it holds the expected kind."""
-    from ipeep.io.loader import load
+    from ipeep.io.loader import bundled_folder, load
 
-    path = input_path(path, f"{model.__name__.lower()}s")
+    path = input_path(path, bundled_folder(model))
     obj = load(path)
     if not isinstance(obj, model):
         raise InputError(f"holds a {type(obj).__name__.lower()}, but a {model.__name__.lower()} is expected",
