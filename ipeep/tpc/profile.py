@@ -222,7 +222,7 @@ def _uniform(bounds: list[float], start_m: float, end_m: float, restrictions: Se
     """Nodes spaced ``step_s`` times the cap between the bounds (finer by the factors of ``refine``)."""
     for lo, hi, _ in refine:
         bounds = [*bounds, lo, hi]
-    b = np.unique(np.clip(np.array(bounds, dtype=float), start_m, end_m))
+    b = _sorted_unique(np.clip(np.array(bounds, dtype=float), start_m, end_m))
     mids = 0.5 * (b[1:] + b[:-1])
     caps = _caps(mids, restrictions, length_m)
     widths = np.diff(b)
@@ -283,11 +283,17 @@ def _caps(mids: np.ndarray, restrictions: Sequence[SpeedRestriction], length_m: 
     return caps
 
 
+def _sorted_unique(values: np.ndarray) -> np.ndarray:
+    """The distinct values, ascending, as ``np.unique`` gives them, without the masked-array module numpy 2.4's
+    ``unique`` imports on first use (a tenth of a cold run)."""
+    return np.array(sorted(set(values.tolist())), dtype=float)
+
+
 def limit_profile(restrictions: Sequence[SpeedRestriction], start_m: float, end_m: float
                   ) -> tuple[np.ndarray, np.ndarray]:
     """The least restriction at each head position as a step line (for plots): positions [m], speeds [m/s]."""
-    b = np.unique(np.clip([start_m, end_m, *[x for r in restrictions for x in (r.start_m, r.end_m)]],
-                          start_m, end_m))
+    b = _sorted_unique(np.clip([start_m, end_m, *[x for r in restrictions for x in (r.start_m, r.end_m)]],
+                               start_m, end_m))
     caps = _caps(0.5 * (b[1:] + b[:-1]), restrictions, 0.0)
     return np.repeat(b, 2)[1:-1], np.repeat(caps, 2)
 
