@@ -3,6 +3,7 @@
 from ipeep._lazy import lazy_exports
 
 __getattr__, __dir__, __all__ = lazy_exports(__name__, {
-    "process": ("Review", "TrainReview", "review_study"),
+    "record": ("Review", "TrainReview"),
+    "process": ("review_study",),
     "build": ("build_document",),
 })

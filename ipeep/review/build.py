@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import tempfile
 from collections.abc import Callable
-from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 from typing import Any
@@ -25,8 +24,9 @@ from ipeep.economics.prices import price_index  # noqa: E402
 from ipeep.errors import InputError  # noqa: E402
 from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table  # noqa: E402
 from ipeep.review import chapter2, verdicts  # noqa: E402
-from ipeep.review.process import CRITICAL_CURVES, RatingPlan, Review, TrainReview  # noqa: E402
-from ipeep.review.verdicts import Rule  # noqa: E402
+from ipeep.review.measures import findings, get, hms, kwh, measures, money, numeric_row, sensitivity_value  # noqa: E402
+from ipeep.review.process import CRITICAL_CURVES, RatingPlan  # noqa: E402
+from ipeep.review.record import Review, TrainReview  # noqa: E402
 from ipeep.units import MILE_M, display  # noqa: E402
 
 STATUS_RANK = {"pass": 2, "unknown": 1, "fail": 0}
@@ -38,126 +38,6 @@ DEVELOPMENT_LABELS = {"design": "design (paper only)", "prototype_little_testing
                       "production_over_25": "production, over 25 trains in service"}
 """Development status categories a-e of sec. 2.1, as the report words them."""
 TURNAROUND_RANK = {"double_ended_trainset": 2, "double_ended_locomotive": 1, "single_ended_locomotive": 0}
-
-
-def _get(data: Any, path: str) -> Any:
-    for key in path.split("."):
-        if not isinstance(data, dict) or key not in data:
-            return None
-        data = data[key]
-    return data
-
-
-def hms(seconds: float) -> str:
-    """``"2:44:39"`` for a duration [s]."""
-    total = int(round(seconds))
-    return f"{total // 3600}:{total % 3600 // 60:02d}:{total % 60:02d}"
-
-
-def kwh(value: float) -> str:
-    """``"1,234.5"`` for an energy [kWh]; a term that rounds to zero shows as 0.0, never -0.0."""
-    return f"{round(value, 1) + 0.0:,.1f}"
-
-
-def sensitivity_value(parameter: str, value: float) -> str:
-    """An input of the sensitivity table as a reader expects it: money, a percentage, years or a number."""
-    if "usd" in parameter or parameter == "unit_price":
-        return money(value)
-    if parameter.endswith(("rate", "fraction", "gradient")):
-        return f"{value * 100:.3g} %"
-    if parameter.endswith("years"):
-        return f"{value:.0f} years"
-    return f"{value:.3g}"
-
-
-def money(usd: float) -> str:
-    if abs(usd) >= 1e6:
-        return f"${usd / 1e6:,.1f} M"
-    return f"${usd:,.0f}"
-
-
-@dataclass(frozen=True)
-class Measure:
-    """One numeric row of the summary matrix, judged by its :class:`~ipeep.review.verdicts.Rule`."""
-
-    issue: str
-    measure: str
-    value: Callable[[TrainReview], float | None]
-    text: Callable[[float, TrainReview], str]
-    rule: Rule
-
-
-def _energy_per_seat_mile(t: TrainReview) -> float | None:
-    perf = t.results.get("performance")
-    if perf is None or not perf["summary"].get("seats"):
-        return None
-    if t.reviewed.propulsion.type.value == "electric":
-        return _get(perf, "intensity.wh_per_seat_mile")
-    fuel = _get(perf, "energy_kwh.fuel_gallons")
-    return None if fuel is None else fuel / (perf["summary"]["seats"] * perf["summary"]["distance_m"] / MILE_M)
-
-
-def _energy_text(v: float, t: TrainReview) -> str:
-    if t.reviewed.propulsion.type.value == "electric":
-        return f"{v:,.1f} Wh/seat-mi"
-    return f"{v * 1000:,.2f} gal/1000 seat-mi"
-
-
-def _curving_utilisation(t: TrainReview) -> float | None:
-    curves = _get(t.results, "curving.curves")
-    if not curves:
-        return None
-    return max(max(c["utilisation"] for c in curve["criteria"]) for curve in curves)
-
-
-def _curving_text(v: float, t: TrainReview) -> str:
-    curve = max(_get(t.results, "curving.curves"), key=lambda c: max(x["utilisation"] for x in c["criteria"]))
-    where = f"{curve['vehicle']}, {curve['curve_name']}"
-    if v > 1.0:
-        return f"{v * 100:.0f} % of the limit, {100 * (v - 1):.0f} % over ({where}): UNSAFE at the speeds run"
-    return f"{v * 100:.0f} % of the limit, margin {100 * (1 - v):.0f} % ({where})"
-
-
-def _ride_value(direction: str, statistic: str) -> Callable[[TrainReview], float | None]:
-    return lambda t: _get(t.results, f"ride.summary.{direction}.{statistic}")
-
-
-def _ride_text(direction: str, statistic: str) -> Callable[[float, TrainReview], str]:
-    def text(v: float, t: TrainReview) -> str:
-        if statistic == "worst":
-            return f"{v:.2f} ({_get(t.results, f'ride.summary.{direction}.worst_vehicle')})"
-        n = _get(t.results, "ride.summary.vehicle_types")
-        return f"{v:.2f} ({n} passenger vehicle type{'s' if n != 1 else ''})"
-    return text
-
-
-def measures() -> list[Measure]:
-    """The numeric rows of the summary matrix, each with its one verdict rule."""
-    def plain(fmt: Callable[[float], str]) -> Callable[[float, TrainReview], str]:
-        return lambda v, t: fmt(v)
-
-    rows = [
-        Measure("Schedule time and patronage", "Run time (stops included)",
-                lambda t: _get(t.results, "performance.summary.run_time_s"), plain(hms), verdicts.RUN_TIME),
-        Measure("Cost", "Life-cycle cost, net present value",
-                lambda t: _get(t.results, "cost.life_cycle_cost.npv_usd"), plain(money), verdicts.COST),
-        Measure("Cost", "Life-cycle cost per seat-mile",
-                lambda t: (None if _get(t.results, "cost.life_cycle_cost.cost_usd_per_seat_m") is None
-                           else _get(t.results, "cost.life_cycle_cost.cost_usd_per_seat_m") * MILE_M),
-                plain(lambda v: f"{v * 100:.2f} ¢"), verdicts.COST),
-    ]
-    for direction in ("vertical", "lateral"):
-        for statistic, label in (("worst", "worst passenger vehicle"), ("seat_weighted", "seat-weighted mean")):
-            rows.append(Measure("Passenger attraction", f"Ride index Wz {direction}, {label} (top speed)",
-                                _ride_value(direction, statistic), _ride_text(direction, statistic),
-                                verdicts.RIDE))
-    rows += [
-        Measure("Energy and environment", "Energy per seat-mile (electricity or fuel)",
-                _energy_per_seat_mile, _energy_text, verdicts.ENERGY),
-        Measure("Safety", "Curving: highest utilisation of a sec. 2.5 limit",
-                _curving_utilisation, _curving_text, verdicts.SAFETY_LIMIT),
-    ]
-    return rows
 
 
 def _rank_cell(value: str | None, base: str | None, ranks: dict[str, int], label: Callable[[str], str]) -> MatrixCell:
@@ -174,43 +54,13 @@ def _row(issue: str, measure: str, cells: list[MatrixCell], rule: str) -> Matrix
     return MatrixRow(issue, measure, tuple(cells), rule)
 
 
-MEASURE_UNITS = (("Run time", "s"), ("Life-cycle cost, net present value", "USD"),
-                 ("Life-cycle cost per seat-mile", "USD/seat-mi"), ("Ride index", "-"), ("Curving", "-"))
-"""Unit of the number behind each numeric measure of the matrix (``value`` in report.json), by the start of
-the measure's name; energy per seat-mile depends on the propulsion (:func:`measure_unit`)."""
-
-
-def measure_unit(m: Measure, t: TrainReview) -> str:
-    """The unit of a numeric measure's value for one trainset, ``""`` if the measure has none listed."""
-    if m.value is _energy_per_seat_mile:
-        return "Wh/seat-mi" if t.reviewed.propulsion.type.value == "electric" else "US gal/seat-mi"
-    return next((unit for start, unit in MEASURE_UNITS if m.measure.startswith(start)), "")
-
-
-def _numeric_row(m: Measure, review: Review) -> MatrixRow:
-    base = review.baseline
-    base_value = m.value(base)
-    cells = []
-    for t in review.trains:
-        value = m.value(t)
-        text = "no data" if value is None else m.text(value, t)
-        number = (value, measure_unit(m, t))
-        if m.rule.kind == "limit":
-            cells.append(MatrixCell(text, verdicts.judge(value, None, m.rule).verdict, *number))
-        elif t is base:
-            cells.append(MatrixCell(text, "baseline" if value is not None else verdicts.UNKNOWN, *number))
-        else:
-            cells.append(MatrixCell(text, verdicts.judge(value, base_value, m.rule).verdict, *number))
-    return _row(m.issue, m.measure, cells, m.rule.describe())
-
-
 def _patronage_row(review: Review, run_time: MatrixRow) -> MatrixRow:
     econ = review.loaded.study.economics
     rule = verdicts.PATRONAGE.describe()
     if not econ.patronage_from_schedule:
         cells = []
         for t in review.trains:
-            p = _get(t.results, "cost.patronage.baseline_patronage_per_year")
+            p = get(t.results, "cost.patronage.baseline_patronage_per_year")
             text = ("not estimated (sec. 2.1)" if p is None else
                     f"not estimated (sec. 2.1); fleet sized for the present {p:,.0f} a year")
             cells.append(MatrixCell(text, "baseline" if t is review.baseline else ""))
@@ -218,7 +68,7 @@ def _patronage_row(review: Review, run_time: MatrixRow) -> MatrixRow:
                     "not estimated for this corridor (study: patronage_from_schedule false)")
     cells = []
     for t, source in zip(review.trains, run_time.cells, strict=True):
-        value = _get(t.results, "cost.patronage.patronage_increase_percent")
+        value = get(t.results, "cost.patronage.patronage_increase_percent")
         text = "no data" if value is None else f"{value:+.1f} %"
         if t is review.baseline:
             cells.append(MatrixCell(text, "baseline" if value is not None else verdicts.UNKNOWN, value, "%"))
@@ -250,7 +100,7 @@ def _target_rows(review: Review) -> list[MatrixRow]:
 
 
 def _section_time(t: TrainReview, from_station: str, to_station: str) -> float | None:
-    stops = {s["name"]: s for s in _get(t.results, "performance.stations") or []}
+    stops = {s["name"]: s for s in get(t.results, "performance.stations") or []}
     if from_station not in stops or to_station not in stops:
         return None
     a, b = sorted((stops[from_station], stops[to_station]), key=lambda s: s["position_m"])
@@ -261,7 +111,7 @@ def summary_matrix(review: Review, units: str) -> tuple[MatrixRow, ...]:
     """The table 2-1 matrix: each candidate against the baseline (or a safety limit), with its figure and the
     rule that judged it."""
     base = review.baseline
-    numeric = [_numeric_row(m, review) for m in measures()]
+    numeric = [numeric_row(m, review) for m in measures()]
     rows = [numeric[0], *_target_rows(review), _patronage_row(review, numeric[0]), *numeric[1:]]
 
     def status(issue: str, measure: str, get: Callable[[TrainReview], str | None]) -> None:
@@ -277,16 +127,16 @@ def summary_matrix(review: Review, units: str) -> tuple[MatrixRow, ...]:
         rows.append(_row(issue, measure, cells, "ranked against the baseline's category (sec. 2.1, 2.6)"))
 
     status("Safety", "Crashworthiness (table 2-4, after modification)",
-           lambda t: _get(t.results, "crashworthiness.status"))
+           lambda t: get(t.results, "crashworthiness.status"))
     status("Operational impact", "Corridor compatibility (sec. 2.2 a-j)",
-           lambda t: _get(t.results, "compatibility.status"))
+           lambda t: get(t.results, "compatibility.status"))
     ranked("Operational impact", "Turnaround (sec. 2.6)", lambda t: t.original.turnaround.value,
            TURNAROUND_RANK, lambda v: v.replace("_", " "))
     ranked("Degree of risk", "Development status", lambda t: t.original.development_status.value,
            DEVELOPMENT_RANK, DEVELOPMENT_LABELS.__getitem__)
     quality_row = []
     for t in review.trains:
-        summary = _get(t.results, "qualitative.summary") or {}
+        summary = get(t.results, "qualitative.summary") or {}
         better = sum(g.get("better", 0) for g in summary.values())
         worse = sum(g.get("worse", 0) for g in summary.values())
         unknown = sum(g.get("unknown", 0) for g in summary.values())
@@ -344,7 +194,7 @@ def _curve_speed_figure(review: Review, units: str) -> Figure | None:
 
 
 def _cash_flow_figure(review: Review) -> Figure | None:
-    trains = [t for t in review.trains if _get(t.results, "cost.life_cycle_cost.cash_flows")]
+    trains = [t for t in review.trains if get(t.results, "cost.life_cycle_cost.cash_flows")]
     if not trains:
         return None
 
@@ -366,7 +216,7 @@ def _cash_flow_figure(review: Review) -> Figure | None:
 
 
 def _curving_figure(review: Review) -> Figure | None:
-    trains = [t for t in review.trains if _get(t.results, "curving.curves")]
+    trains = [t for t in review.trains if get(t.results, "curving.curves")]
     if not trains:
         return None
 
@@ -541,7 +391,7 @@ def section_cost(review: Review, units: str) -> Section:
                      "Cost per seat-mile"),
                     tuple(rows))] if rows else []
     for t in review.trains:
-        sens = _get(t.results, "cost.sensitivity.rows")
+        sens = get(t.results, "cost.sensitivity.rows")
         if sens:
             tables.append(Table(f"{t.name}: sensitivity of the net present value",
                                 ("Input", "Low", "High", "NPV low", "NPV high"),
@@ -566,7 +416,7 @@ def section_cost(review: Review, units: str) -> Section:
                                                     "input is in another year's dollars" if index else "")
                  + "." if year is not None else
                  "No reporting year is stated: costs are in the dollars of their inputs, which do not mix years.")
-    notes = sorted({n for t in review.trains for n in (_get(t.results, "cost.price_years.notes") or [])})
+    notes = sorted({n for t in review.trains for n in (get(t.results, "cost.price_years.notes") or [])})
     if notes:
         paras.append("Price years: " + "; ".join(notes) + ".")
     fig = _cash_flow_figure(review)
@@ -577,7 +427,7 @@ def section_cost(review: Review, units: str) -> Section:
 def section_curving(review: Review, units: str) -> Section:
     rows = []
     for t in review.trains:
-        for c in _get(t.results, "curving.curves") or []:
+        for c in get(t.results, "curving.curves") or []:
             gov = next(x for x in c["criteria"] if x["name"] == c["governing"])
             rows.append((t.name, c["curve_name"], c["vehicle"], display(c["radius_m"], "length", units, 0),
                          display(c["speed_m_per_s"], "speed", units), display(c["unbalance_m"], "small_length",
@@ -605,7 +455,7 @@ def _modern_curving_tables(review: Review) -> list[Table]:
 
     rows, comfort = [], []
     for t in review.trains:
-        curves = _get(t.results, "curving.curves") or []
+        curves = get(t.results, "curving.curves") or []
         if curves:
             for k, first in enumerate(curves[0]["modern_limits"]):
                 checks = [ModernCheck(**{f: c["modern_limits"][k][f] for f in
@@ -649,7 +499,7 @@ def _modern_ride_table(review: Review) -> list[Table]:
 
     rows = []
     for t in review.trains:
-        ride, run_time = t.results.get("ride"), _get(t.results, "performance.summary.run_time_s")
+        ride, run_time = t.results.get("ride"), get(t.results, "performance.summary.run_time_s")
         if not ride or run_time is None:
             continue
         awf = max(p["awf_vertical_m_per_s2"] for entry in ride["vehicles"]
@@ -771,7 +621,7 @@ def section_qualitative(review: Review, units: str) -> Section:
 def section_special_features(review: Review, units: str) -> Section:
     rows = []
     for t in review.candidates:
-        for feature in _get(t.results, "qualitative.special_features") or []:
+        for feature in get(t.results, "qualitative.special_features") or []:
             rows.append((t.name, feature["title"], feature["description"]))
     tables = (Table("Special features of the candidates", ("Trainset", "Feature", "Description"), tuple(rows)),) \
         if rows else ()
@@ -926,31 +776,6 @@ def provenance(review: Review) -> tuple[Table, ...]:
         rows.append((role, getattr(obj, "name", ""), path.name, text or "not stated"))
     return (Table("Input files", ("Role", "Name", "File", "Provenance (estimates marked in the files)"),
                   tuple(rows)),)
-
-
-def findings(review: Review, matrix: tuple[MatrixRow, ...]) -> tuple[str, ...]:
-    """One sentence per candidate: the measures of the matrix on which it beats and trails the baseline, and the
-    limits or checks it fails."""
-    out = []
-    for k, t in enumerate(review.trains):
-        if t is review.baseline:
-            continue
-        better = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "better"]
-        worse = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "worse"]
-        failed = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "fail"]
-        missing = sum(r.cells[k].verdict == "unknown" for r in matrix)
-        parts = [f"better than {review.baseline.name} on {'; '.join(better)}" if better else
-                 f"better than {review.baseline.name} on no measure",
-                 f"worse on {'; '.join(worse)}" if worse else "worse on none"]
-        if failed:
-            parts[1] += f"; fails {'; '.join(failed)}"
-        tail = f" ({missing} measures unknown for want of data)" if missing else ""
-        unsafe = [c["curve_name"] for c in _get(t.results, "curving.curves") or [] if c["verdict"] != "safe"]
-        caveat = (f" It exceeds a sec. 2.5 curving limit in {len(unsafe)} curve(s) ({', '.join(unsafe)}) at the "
-                  "speeds its curve-speed rule lets it run, so its schedule time there is not a safe one."
-                  if unsafe else "")
-        out.append(f"{t.name}: {parts[0]}; {parts[1]}{tail}.{caveat}")
-    return tuple(out)
 
 
 def build_document(review: Review, units: str = "us", uncertainty: Any = None) -> ReportDocument:

@@ -11,14 +11,15 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from ipeep.errors import InputError
 from ipeep.report.document import MatrixCell, MatrixRow, Section, Table
+from ipeep.review import verdicts
+from ipeep.review.measures import Measure, get, money, numeric_row, sensitivity_value
+from ipeep.review.record import Review, ReviewContext, TrainReview, running_speed_in
+from ipeep.review.verdicts import COST, Rule
 from ipeep.units import MILE_M, display
-
-if TYPE_CHECKING:
-    from ipeep.review.process import Review, ReviewContext, TrainReview
 
 UPRATING_TOLERANCE = 0.005
 """Up-ratings within half a percentage point of the baseline's count as similar (an absolute rule: the
@@ -26,12 +27,6 @@ baseline's is usually zero, so a relative one is meaningless)."""
 
 CASE_TEXT = {"dominates": "dominates (cheaper, no less revenue)", "dominated": "dominated (dearer, less revenue)",
              "no_revenue_change": "same revenue (patronage not estimated from schedule time)"}
-
-
-def _money(usd: float) -> str:
-    from ipeep.review.build import money
-
-    return money(usd)
 
 
 # ----------------------------------------------------------------------------------------------------- steps
@@ -138,7 +133,6 @@ def step_chapter2(train: TrainReview, ctx: ReviewContext) -> None:
         steepest_down_grade,
     )
     from ipeep.criteria.safety import assess_operational_safety
-    from ipeep.review.process import running_speed_in
     from ipeep.tpc.capability import capability
     from ipeep.tpc.profile import elevation_profile
 
@@ -188,12 +182,6 @@ def step_chapter2(train: TrainReview, ctx: ReviewContext) -> None:
 
 
 # --------------------------------------------------------------------------------------------------- matrix
-def _get(data: Any, path: str) -> Any:
-    from ipeep.review.build import _get as get
-
-    return get(data, path)
-
-
 def _status_counts(statuses: list[str]) -> str:
     return ", ".join(f"{statuses.count(s)} {s}" for s in ("pass", "fail", "unknown") if statuses.count(s))
 
@@ -203,9 +191,8 @@ BCR_RULE = ("pass when the extra revenue pays for the extra cost (B/C over the b
 
 
 def _bcr_cell(t: TrainReview) -> MatrixCell:
-    from ipeep.review import verdicts
 
-    over = _get(t.results, "revenue.over_baseline")
+    over = get(t.results, "revenue.over_baseline")
     if over is None:
         return MatrixCell("no data", verdicts.UNKNOWN)
     case, ratio = over["case"], over["ratio"]
@@ -218,7 +205,7 @@ def _bcr_cell(t: TrainReview) -> MatrixCell:
 
 
 def _min_strength(t: TrainReview) -> float | None:
-    ratios = _get(t.results, "crash_indicators.strength_to_weight") or {}
+    ratios = get(t.results, "crash_indicators.strength_to_weight") or {}
     values = [v for v in ratios.values() if v is not None]
     return min(values) if values and len(values) == len(ratios) else None
 
@@ -226,7 +213,7 @@ def _min_strength(t: TrainReview) -> float | None:
 def _blocks_status(t: TrainReview) -> str | None:
     from ipeep.criteria.common import Status, worst
 
-    blocks = _get(t.results, "operations.blocks")
+    blocks = get(t.results, "operations.blocks")
     return worst([Status(b["status"]) for b in blocks]).value if blocks else None
 
 
@@ -238,9 +225,7 @@ def rules(review: Review) -> dict[str, Any]:
     review : Review
         The review (the net-NPV band is 5 % of the baseline's life-cycle cost, the resolution of the cost).
     """
-    from ipeep.review.verdicts import COST, Rule
-
-    cost = _get(review.baseline.results, "revenue.cost_benefit.cost_npv_usd")
+    cost = get(review.baseline.results, "revenue.cost_benefit.cost_npv_usd")
     return {
         "net_npv": Rule("absolute", COST.tolerance * cost if cost else 0.0, False,
                         "5 % of the baseline's life-cycle cost: the resolution of the cost estimates (see the "
@@ -258,7 +243,7 @@ def rules(review: Review) -> dict[str, Any]:
 def _describe(key: str, rule: Any) -> str:
     """A rule in words, with its band in the row's own unit (money, percentage points)."""
     if key == "net_npv":
-        return f"similar within ±{_money(rule.tolerance)} of the baseline (5 % of its life-cycle cost)"
+        return f"similar within ±{money(rule.tolerance)} of the baseline (5 % of its life-cycle cost)"
     if key == "uprating":
         return f"similar within ±{rule.tolerance * 100:g} percentage points of the baseline"
     return rule.describe()
@@ -274,8 +259,6 @@ def matrix_rows(review: Review, units: str) -> list[MatrixRow]:
     units : {"us", "si"}
         Display units.
     """
-    from ipeep.review import verdicts
-    from ipeep.review.build import Measure, _numeric_row
 
     base = review.baseline
     rule = rules(review)
@@ -290,8 +273,8 @@ def matrix_rows(review: Review, units: str) -> list[MatrixRow]:
     def plain(fmt: Callable[[float], str]) -> Callable[[float, TrainReview], str]:
         return lambda v, t: fmt(v)
 
-    net = _numeric_row(Measure("Cost", "Revenue less life-cycle cost, net present value",
-                               lambda t: _get(t.results, "revenue.cost_benefit.net_npv_usd"), plain(_money),
+    net = numeric_row(Measure("Cost", "Revenue less life-cycle cost, net present value",
+                               lambda t: get(t.results, "revenue.cost_benefit.net_npv_usd"), plain(money),
                                rule["net_npv"]), review)
     rows.append(dataclasses.replace(net, rule=_describe("net_npv", rule["net_npv"])))
     rows.append(MatrixRow("Cost", "Benefit-cost ratio over the baseline (extra revenue / extra cost)", tuple(
@@ -311,30 +294,30 @@ def matrix_rows(review: Review, units: str) -> list[MatrixRow]:
     rows.append(MatrixRow("Passenger attraction", "Enclosed space and ease of movement (sec. 2.1)",
                           tuple(appeal_cell(t) for t in review.trains),
                           "more items better than worse, or the reverse; unknown items not counted"))
-    rows.append(_numeric_row(Measure(
+    rows.append(numeric_row(Measure(
         "Energy and environment", "CO2 per passenger-mile (direct: engine or power station)",
-        lambda t: _get(t.results, "environment.emissions.co2_kg_per_passenger_mile"),
+        lambda t: get(t.results, "environment.emissions.co2_kg_per_passenger_mile"),
         plain(lambda v: f"{v * 1000:,.0f} g/passenger-mi"), rule["emissions"]), review))
     status("Energy and environment", "Exterior noise against the corridor's limit",
-           lambda t: _get(t.results, "environment.noise.status"),
-           lambda t: _get(t.results, "environment.noise.note"))
-    status("Safety", "Operational safety a-i (sec. 2.1)", lambda t: _get(t.results, "operational_safety.status"),
-           lambda t: _status_counts([i["status"] for i in _get(t.results, "operational_safety.items").values()]))
+           lambda t: get(t.results, "environment.noise.status"),
+           lambda t: get(t.results, "environment.noise.note"))
+    status("Safety", "Operational safety a-i (sec. 2.1)", lambda t: get(t.results, "operational_safety.status"),
+           lambda t: _status_counts([i["status"] for i in get(t.results, "operational_safety.items").values()]))
     speed = review.loaded.study.collision_speed
-    rows.append(_numeric_row(Measure(
+    rows.append(numeric_row(Measure(
         "Safety", "Collision kinetic energy" + (f" at {display(speed, 'speed', units, 0)}" if speed else ""),
-        lambda t: _get(t.results, "crash_indicators.kinetic_energy_j"), plain(lambda v: f"{v / 1e6:,.1f} MJ"),
+        lambda t: get(t.results, "crash_indicators.kinetic_energy_j"), plain(lambda v: f"{v / 1e6:,.1f} MJ"),
         rule["collision_energy"]), review))
-    rows.append(_numeric_row(Measure("Safety", "Longitudinal strength-to-weight ratio (weakest vehicle)",
+    rows.append(numeric_row(Measure("Safety", "Longitudinal strength-to-weight ratio (weakest vehicle)",
                                      _min_strength, plain(lambda v: f"{v:.2f} g"), rule["strength"]), review))
     status("Operational impact", "Signal blocks against the braking distance (table 2-2)", _blocks_status,
-           lambda t: _status_counts([b["status"] for b in _get(t.results, "operations.blocks")]))
+           lambda t: _status_counts([b["status"] for b in get(t.results, "operations.blocks")]))
     status("Operational impact", "Friction brake energy for a signal stop (sec. 2.9)",
-           lambda t: _get(t.results, "operations.brake_energy.status"),
-           lambda t: _get(t.results, "operations.brake_energy.status"))
-    uprating = _numeric_row(Measure(
+           lambda t: get(t.results, "operations.brake_energy.status"),
+           lambda t: get(t.results, "operations.brake_energy.status"))
+    uprating = numeric_row(Measure(
         "Operational impact", "Propulsion up-rating that would offset the modification (sec. 2.9)",
-        lambda t: _get(t.results, "operations.uprating.uprating_fraction"),
+        lambda t: get(t.results, "operations.uprating.uprating_fraction"),
         plain(lambda v: f"{round(v * 100, 1) + 0.0:+.1f} %"), rule["uprating"]), review)
     rows.append(dataclasses.replace(uprating, rule=_describe("uprating", rule["uprating"])))
     return rows
@@ -399,8 +382,8 @@ def section_revenue(review: Review, units: str) -> Section:
         cb = r["cost_benefit"]
         over = r["over_baseline"]
         rows.append((t.name, f"{cb['patronage_per_year']:,.0f}", f"${cb['average_fare_usd']:,.2f}",
-                     _money(cb["annual_revenue_usd"]), _money(cb["revenue_pv_usd"]), _money(cb["cost_npv_usd"]),
-                     _money(cb["net_npv_usd"]),
+                     money(cb["annual_revenue_usd"]), money(cb["revenue_pv_usd"]), money(cb["cost_npv_usd"]),
+                     money(cb["net_npv_usd"]),
                      "no data" if cb["benefit_cost_ratio"] is None else f"{cb['benefit_cost_ratio']:.2f}",
                      "reference" if t is review.baseline else _ratio_text(over)))
     if rows:
@@ -411,10 +394,9 @@ def section_revenue(review: Review, units: str) -> Section:
                             "B/C over baseline: the candidate's extra revenue over its extra life-cycle cost, "
                             "both present values; above 1 the extra revenue pays for the extra cost."))
     for t in review.candidates:
-        sens = _get(t.results, "revenue.sensitivity.rows")
+        sens = get(t.results, "revenue.sensitivity.rows")
         if not sens:
             continue
-        from ipeep.review.build import sensitivity_value
 
         def bcr(r: dict[str, Any], end: str) -> str:
             ratio = r.get(f"bcr_{end}")
@@ -425,9 +407,9 @@ def section_revenue(review: Review, units: str) -> Section:
 
         tables.append(Table(f"{t.name}: sensitivity of revenue less cost and of the benefit-cost ratio",
                             ("Input", "Low", "High", "Net NPV low", "Net NPV high", "B/C low", "B/C high"),
-                            tuple((r["label"], _sens_value(sensitivity_value, r["parameter"], r["low_value"]),
-                                   _sens_value(sensitivity_value, r["parameter"], r["high_value"]),
-                                   _money(r["net_npv_low_usd"]), _money(r["net_npv_high_usd"]),
+                            tuple((r["label"], _sens_value(r["parameter"], r["low_value"]),
+                                   _sens_value(r["parameter"], r["high_value"]),
+                                   money(r["net_npv_low_usd"]), money(r["net_npv_high_usd"]),
                                    bcr(r, "low"), bcr(r, "high")) for r in sens),
                             "Each input at its low and high value for this train and the baseline alike (the "
                             "others at base); B/C is over the baseline at the same input."))
@@ -443,10 +425,10 @@ def section_revenue(review: Review, units: str) -> Section:
                    tuple(tables), (), _missing(review, "revenue"))
 
 
-def _sens_value(fmt: Callable[[str, float], str], parameter: str, value: float) -> str:
+def _sens_value(parameter: str, value: float) -> str:
     if parameter == "average_fare":
         return f"${value:,.2f}"
-    return fmt(parameter, value)
+    return sensitivity_value(parameter, value)
 
 
 def section_support(review: Review, units: str) -> Section:
@@ -461,11 +443,11 @@ def section_support(review: Review, units: str) -> Section:
     """
     rows, missing = [], []
     for t in review.trains:
-        s = _get(t.results, "cost.support")
+        s = get(t.results, "cost.support")
         if not s:
             continue
-        rows.append((t.name, _money(s["support_equipment_usd"]), _money(s["metric_tooling_usd"]),
-                     f"{_money(s['transition_maintenance_usd_per_year'])}/year for {s['transition_years']} years",
+        rows.append((t.name, money(s["support_equipment_usd"]), money(s["metric_tooling_usd"]),
+                     f"{money(s['transition_maintenance_usd_per_year'])}/year for {s['transition_years']} years",
                      f"{s['spares_factor']:.2f} ({s['spares_basis']})"))
         if s["missing"]:
             missing.append(f"{t.name}: data missing: " + ", ".join(s["missing"]))
@@ -475,7 +457,7 @@ def section_support(review: Review, units: str) -> Section:
              "year 0; a metric train's maintenance carries the transition premium for the transition years; the "
              "initial spares of imported equipment scale with the parts' lead time over that of domestic parts "
              "(stock = demand x lead time, Little's law). All enter the life-cycle cost above.",
-             f"Study settings: metric tooling {_money(econ.metric_tooling_cost)}, transition premium "
+             f"Study settings: metric tooling {money(econ.metric_tooling_cost)}, transition premium "
              f"{econ.metric_transition_premium * 100:g} % of year-1 maintenance for {econ.metric_transition_years} "
              "years, domestic lead time " + ("not stated" if lead is None else f"{lead / 86400:.0f} days") + "."]
     tables = (Table("Capital and maintenance support items",
@@ -499,7 +481,7 @@ def section_safety(review: Review, units: str) -> Section:
 
     trains = [t for t in review.trains if t.results.get("operational_safety")]
     rows = tuple((item, title, requirement,
-                  *(_get(t.results, f"operational_safety.items.{item}.status") or "n/a" for t in trains))
+                  *(get(t.results, f"operational_safety.items.{item}.status") or "n/a" for t in trains))
                  for item, (title, requirement) in ITEMS.items())
     tables = [Table("Operational safety a-i: worst vehicle of each train",
                     ("Item", "Area", "Requirement", *(t.name for t in trains)), rows)] if trains else []

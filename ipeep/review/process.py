@@ -14,58 +14,20 @@ step records what is missing instead of a number, as the report itself did (sec.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from ipeep.errors import InputError, Problem
 from ipeep.io.study import LoadedStudy
-from ipeep.model import Corridor, RatingBasis, Trainset, Vehicle
+from ipeep.model import RatingBasis, Trainset, Vehicle
 from ipeep.model.study import RatingConversion
 from ipeep.review.chapter2 import step_chapter2, step_revenue
+from ipeep.review.record import Review, ReviewContext, TrainReview, running_speed_in
 
 CRITICAL_CURVES = 5
 """How many curves (highest unbalance actually run) get the full curving-safety analysis."""
-
-
-@dataclass
-class TrainReview:
-    """Everything the review found for one trainset; sections hold the models' ``to_dict()`` output (SI)."""
-
-    name: str
-    role: str
-    original: Trainset
-    reviewed: Trainset
-    results: dict[str, Any] = field(default_factory=dict)
-    objects: dict[str, Any] = field(default_factory=dict)
-    missing: dict[str, str] = field(default_factory=dict)
-
-    def to_dict(self) -> dict[str, Any]:
-        return {"name": self.name, "role": self.role, **self.results, "missing": dict(self.missing)}
-
-
-@dataclass
-class Review:
-    """The review of a study: the baseline first, then the candidates."""
-
-    loaded: LoadedStudy
-    trains: list[TrainReview]
-
-    @property
-    def baseline(self) -> TrainReview:
-        return self.trains[0]
-
-    @property
-    def candidates(self) -> list[TrainReview]:
-        return self.trains[1:]
-
-    def to_dict(self) -> dict[str, Any]:
-        study = self.loaded.study
-        return {"study": {"name": study.name, "description": study.description,
-                          "corridor": self.loaded.corridor.name, "baseline": self.baseline.name,
-                          "candidates": [t.name for t in self.candidates]},
-                "trains": [t.to_dict() for t in self.trains]}
 
 
 def passenger_vehicle(trainset: Trainset) -> Vehicle | None:
@@ -246,17 +208,7 @@ def convert_rating(trainset: Trainset, plan: RatingPlan) -> Trainset:
     return trainset.model_copy(update=update)
 
 
-Step = Callable[[TrainReview, "ReviewContext"], None]
-
-
-@dataclass
-class ReviewContext:
-    loaded: LoadedStudy
-    baseline: TrainReview | None = None
-
-    @property
-    def corridor(self) -> Corridor:
-        return self.loaded.corridor
+Step = Callable[[TrainReview, ReviewContext], None]
 
 
 def step_compatibility(train: TrainReview, ctx: ReviewContext) -> None:
@@ -314,17 +266,6 @@ def step_cost(train: TrainReview, ctx: ReviewContext) -> None:
             vehicle = train.reviewed.vehicle_types.get(parts[1]) if parts[0] == "vehicle_types" else None
             names.append(f"{vehicle.name} ({item})" if vehicle is not None else item)
         train.missing["cost"] = "life-cycle cost not computed; missing " + "; ".join(names)
-
-
-def running_speed_in(run: Any, start_m: float, end_m: float) -> float:
-    """Highest speed [m/s] of the head within ``[start_m, end_m]`` of a run's trajectory."""
-    traj = run.trajectory
-    pos, speed = np.asarray(traj.position_m), np.asarray(traj.speed_m_per_s)
-    inside = (pos >= start_m) & (pos <= end_m)
-    candidates = [float(np.interp(x, pos, speed)) for x in (start_m, end_m)]
-    if inside.any():
-        candidates.append(float(speed[inside].max()))
-    return max(candidates)
 
 
 def step_curving(train: TrainReview, ctx: ReviewContext) -> None:

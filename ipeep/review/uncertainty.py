@@ -22,7 +22,7 @@ SOURCE_OF_PATRONAGE = measure_key("Run time (stops included)")
 def _formatters(review: Any) -> dict[tuple[str, str], Callable[[float], str]]:
     """Each (train, measure key)'s text of a figure, as the matrix writes it without the deterministic
     figure's context in brackets (the worst vehicle of one draw need not be that of another)."""
-    from ipeep.review.build import measures
+    from ipeep.review.measures import measures
 
     def text(m: Any, t: Any) -> Callable[[float], str]:
         return lambda v: m.text(v, t).split(" (")[0]
@@ -166,7 +166,7 @@ def section_uncertainty(review: Any, summary: UncertaintySummary, units: str,
         The measure keys the matrix shows figures for (a measure the study does not estimate, such as the
         NEC's patronage, is left out here too); default all.
     """
-    from ipeep.review.build import measures
+    from ipeep.review.measures import measures
 
     run = summary.run
     fmt = _formatters(review)
@@ -280,7 +280,7 @@ def with_uncertainty(doc: ReportDocument, review: Any, summary: UncertaintySumma
     assumptions = (*doc.assumptions,
                    f"Under uncertainty a verdict is called only where its probability over the draws reaches "
                    f"{LEVEL * 100:g} %; estimates without a range vary by the defaults of the uncertainty section.")
-    from ipeep.review.build import findings
+    from ipeep.review.measures import findings
 
     section = section_uncertainty(review, summary, units, shown)
     return dataclasses.replace(doc, matrix=matrix, findings=findings(review, matrix),

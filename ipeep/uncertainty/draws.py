@@ -1,7 +1,7 @@
 """Run the review of figure 2-1 on every draw of the design: each draw is the study with its drawn values
 written into copies of the files' documents and validated again, reviewed by the same steps as the
 deterministic review (:data:`ipeep.review.process.STEPS`), and reduced to the measures of the table 2-1
-matrix (:func:`ipeep.review.build.measures`).
+matrix (:func:`ipeep.review.measures.measures`).
 
 Draws run in chunks on the sweep executors (in-process, local pool, Dask) and are recorded in the sweep journal
 as each chunk completes, so an interrupted run resumes where it stopped; a draw is a pure function of its index
@@ -92,7 +92,7 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
     """
     from ipeep.io.loader import parse
     from ipeep.model import Corridor, Study, Trainset
-    from ipeep.review.build import measures
+    from ipeep.review.measures import measures
     from ipeep.review.process import ReviewContext, TrainReview, steps_until
 
     memo = {} if memo is None else memo

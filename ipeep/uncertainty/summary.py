@@ -110,7 +110,7 @@ def judge_measure(measure: Any, candidate: float | None, baseline: float | None)
     Parameters
     ----------
     measure : Measure
-        A row of :func:`ipeep.review.build.measures`.
+        A row of :func:`ipeep.review.measures.measures`.
     candidate, baseline : float or None
         The two figures of one draw.
     """
@@ -125,7 +125,7 @@ def per_train(measure: Any) -> bool:
     Parameters
     ----------
     measure : Measure
-        A row of :func:`ipeep.review.build.measures`.
+        A row of :func:`ipeep.review.measures.measures`.
     """
     return measure.rule.kind == "limit"
 
@@ -142,7 +142,7 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
     level : float
         Probability a verdict must reach to be called.
     """
-    from ipeep.review.build import measures
+    from ipeep.review.measures import measures
 
     trains = {t.name: t for t in review.trains}
     cells: dict[tuple[str, str], CellSummary] = {}

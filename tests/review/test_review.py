@@ -16,7 +16,7 @@ from ipeep.curves import curve_restrictions, curve_table
 from ipeep.data import bundled_files
 from ipeep.economics import TripFigures, trainset_cost
 from ipeep.io.study import load_study
-from ipeep.review.build import hms
+from ipeep.review.measures import hms
 from ipeep.review.process import running_speeds
 from ipeep.ride import ride_quality
 from ipeep.tpc import simulate
@@ -262,7 +262,7 @@ def test_todays_limits_shown_beside_the_1979_criteria(reviewed):
 
 
 def test_matrix_cells_carry_the_number_and_unit_behind_the_text(reviewed):
-    from ipeep.review.build import measures
+    from ipeep.review.measures import measures
 
     loaded, review, doc = reviewed
     numeric = {m.measure for m in measures()}

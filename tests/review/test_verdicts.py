@@ -15,7 +15,8 @@ from ipeep.data import bundled_files
 from ipeep.errors import InputError
 from ipeep.io.study import load_study
 from ipeep.review import verdicts
-from ipeep.review.build import build_document, hms, train_defaults
+from ipeep.review.build import build_document, train_defaults
+from ipeep.review.measures import hms
 from ipeep.review.process import review_study
 from tests.review.conftest import review_of
 
