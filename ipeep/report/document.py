@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -23,18 +24,25 @@ class Figure:
 
     name: str
     caption: str
-    png: bytes
+    image: bytes | Future[bytes] = field(repr=False)
+    """The PNG bytes, or the render under way in a worker (:class:`ipeep.report.pool.FigurePool`)."""
     chart: dict[str, Any] | None = field(default=None, compare=False)
     """Data of a zoomable chart drawn in the HTML page beside the PNG (:mod:`ipeep.report.zoom`)."""
 
+    @property
+    def png(self) -> bytes:
+        """The PNG bytes, once the render under way (if any) is done."""
+        return self.image if isinstance(self.image, bytes) else self.image.result()
+
     @classmethod
     def from_matplotlib(cls, name: str, caption: str, fig: Any, dpi: int = 110) -> Figure:
-        """Render a matplotlib figure to PNG and close it."""
-        import matplotlib.pyplot as plt
-
+        """Render a matplotlib figure to PNG (cropped to its content), and close it if pyplot manages it."""
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-        plt.close(fig)
+        if fig.canvas.manager is not None:
+            import matplotlib.pyplot as plt
+
+            plt.close(fig)
         return cls(name, caption, buf.getvalue())
 
 

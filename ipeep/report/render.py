@@ -112,10 +112,11 @@ def write_report(doc: ReportDocument, out_dir: str | Path, *, force: bool = Fals
         The folder may not or cannot be written; a number of the report is not finite.
     """
     out_dir = Path(out_dir).resolve()
-    files = {"report.html": render_html(doc).encode("utf-8"),
-             "report.md": render_markdown(doc).encode("utf-8"),
-             "report.json": json_bytes(doc.data, str(out_dir / "report.json")),
-             "report.xlsx": review_workbook_bytes(doc)}
+    # the files without figures first, while figures may still be drawn in a pool's workers
+    files = {"report.json": json_bytes(doc.data, str(out_dir / "report.json")),
+             "report.xlsx": review_workbook_bytes(doc),
+             "report.md": render_markdown(doc).encode("utf-8")}
+    files["report.html"] = render_html(doc).encode("utf-8")
     for fig in doc.figures:
         files[f"figures/{fig.name}.png"] = fig.png
     return write_folder_atomic(out_dir, files, force=force)

@@ -6,28 +6,29 @@ Every number shown is read from a model result held by the review; nothing is ty
 
 from __future__ import annotations
 
-import tempfile
+import dataclasses
 from collections.abc import Callable
+from concurrent.futures import Future
+from dataclasses import dataclass
 from enum import Enum
-from pathlib import Path
-from typing import Any
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
-import matplotlib
 from pydantic import BaseModel
 
-matplotlib.use("Agg")
-from matplotlib.figure import Figure as MplFigure  # noqa: E402
+import ipeep
+from ipeep.economics.patronage import elasticity_warning
+from ipeep.economics.prices import price_index
+from ipeep.errors import InputError
+from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table
+from ipeep.review import chapter2, verdicts
+from ipeep.review.measures import findings, get, hms, kwh, measures, money, numeric_row, sensitivity_value
+from ipeep.review.process import CRITICAL_CURVES, RatingPlan
+from ipeep.review.record import Review, TrainReview
+from ipeep.units import MILE_M, display
 
-import ipeep  # noqa: E402
-from ipeep.economics.patronage import elasticity_warning  # noqa: E402
-from ipeep.economics.prices import price_index  # noqa: E402
-from ipeep.errors import InputError  # noqa: E402
-from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table  # noqa: E402
-from ipeep.review import chapter2, verdicts  # noqa: E402
-from ipeep.review.measures import findings, get, hms, kwh, measures, money, numeric_row, sensitivity_value  # noqa: E402
-from ipeep.review.process import CRITICAL_CURVES, RatingPlan  # noqa: E402
-from ipeep.review.record import Review, TrainReview  # noqa: E402
-from ipeep.units import MILE_M, display  # noqa: E402
+if TYPE_CHECKING:
+    from ipeep.report.pool import FigurePool
 
 STATUS_RANK = {"pass": 2, "unknown": 1, "fail": 0}
 DEVELOPMENT_RANK = {"design": 0, "prototype_little_testing": 1, "prototype_extensive_testing": 2,
@@ -153,90 +154,100 @@ def summary_matrix(review: Review, units: str) -> tuple[MatrixRow, ...]:
 
 
 # ----------------------------------------------------------------------------------------------- figures
-def _png_from(plot: Callable[[Path], Any], name: str, caption: str) -> Figure:
-    """Run a model's plot function that writes a PNG to a path, and keep the bytes."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / f"{name}.png"
-        plot(path)
-        return Figure(name, caption, path.read_bytes())
+FIGURES_MODULE = "ipeep.review.figures"
+"""The module whose functions draw the report's figures (imported by a pool's workers, or on first use)."""
 
 
-def _figure(name: str, caption: str, draw: Callable[[Any], None], size=(10, 4)) -> Figure:
-    fig = MplFigure(figsize=size)
-    draw(fig)
-    return Figure.from_matplotlib(name, caption, fig)
+@dataclass(frozen=True)
+class FigureJob:
+    """One figure of the report: the section it belongs to, its name and caption, and the function of
+    :mod:`ipeep.review.figures` that draws it with that function's arguments (plain data, runs, ride results)."""
+
+    section: str
+    name: str
+    caption: str
+    draw: str
+    args: tuple[Any, ...]
+    chart: dict[str, Any] | None = None
 
 
-def _curve_speed_figure(review: Review, units: str) -> Figure | None:
-    curves = review.loaded.corridor.curves
-    if not curves or not any("curve_speeds" in t.results for t in review.trains):
-        return None
-
-    def draw(fig):
-        ax = fig.subplots()
-        for t in review.trains:
-            table = t.results.get("curve_speeds")
-            if not table:
-                continue
-            x = [display(c["start_m"], "distance", units, 3).split()[0] for c in table["curves"]]
-            xs = [float(v.replace(",", "")) for v in x]
-            speeds = [float(display(c["limiting_speed_m_per_s"], "speed", units).split()[0].replace(",", ""))
-                      for c in table["curves"]]
-            ax.plot(xs, speeds, "o", ms=4, label=t.name)
-        unit_d = display(0.0, "distance", units).split()[-1]
-        unit_v = display(0.0, "speed", units).split()[-1]
-        ax.set_xlabel(f"position [{unit_d}]")
-        ax.set_ylabel(f"restrictive curve speed [{unit_v}]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-
-    return _figure("curve_speeds", "Most restrictive curve speed of each curve, by trainset (appendix B)", draw)
+def _displayed(value: float, quantity: str, units: str, digits: int | None = None) -> float:
+    """A quantity in display units, rounded as the report's tables print it."""
+    text = display(value, quantity, units) if digits is None else display(value, quantity, units, digits)
+    return float(text.split()[0].replace(",", ""))
 
 
-def _cash_flow_figure(review: Review) -> Figure | None:
-    trains = [t for t in review.trains if get(t.results, "cost.life_cycle_cost.cash_flows")]
-    if not trains:
-        return None
+def _unit(quantity: str, units: str) -> str:
+    return display(0.0, quantity, units).split()[-1]
 
-    def draw(fig):
-        ax = fig.subplots()
-        for t in trains:
+
+def figure_jobs(review: Review, units: str) -> list[FigureJob]:
+    """The report's figures in the order they appear, as jobs to draw (:func:`build_document`).
+
+    Parameters
+    ----------
+    review : Review
+        The review.
+    units : {"us", "si"}
+        Display units of the axes.
+    """
+    from ipeep.report.zoom import speed_chart
+
+    jobs = []
+    trains = [t for t in review.trains if "run" in t.objects]
+    if trains:
+        runs = [t.objects["run"] for t in trains]
+        labels = [t.name for t in trains]
+        jobs += [FigureJob("performance", "speed_distance",
+                           "Speed versus distance, with each train's speed limit and the stops", "speed_distance",
+                           (runs, labels, units), speed_chart(runs, labels, units)),
+                 FigureJob("performance", "energy_breakdown",
+                           "Energy of each run as a flow (ledger of figure A-3): what entered the train, where it "
+                           "went, and the regeneration returned to the supply", "energy_breakdown", (runs, labels))]
+    if review.loaded.corridor.curves and any("curve_speeds" in t.results for t in review.trains):
+        tables = [(t.name, t.results["curve_speeds"]["curves"]) for t in review.trains if t.results.get("curve_speeds")]
+        series = [(name, [_displayed(c["start_m"], "distance", units, 3) for c in curves],
+                   [_displayed(c["limiting_speed_m_per_s"], "speed", units) for c in curves])
+                  for name, curves in tables]
+        jobs.append(FigureJob("curve_speeds", "curve_speeds",
+                              "Most restrictive curve speed of each curve, by trainset (appendix B)", "curve_speeds",
+                              (series, _unit("distance", units), _unit("speed", units))))
+    costed = [t for t in review.trains if get(t.results, "cost.life_cycle_cost.cash_flows")]
+    if costed:
+        series = []
+        for t in costed:
             flows = t.results["cost"]["life_cycle_cost"]["cash_flows"]
             cumulative, total = [], 0.0
             for value in flows["discounted_usd"]:
                 total += value
                 cumulative.append(total / 1e6)
-            ax.plot(flows["years"], cumulative, marker=".", label=t.name)
-        ax.set_xlabel("year")
-        ax.set_ylabel("cumulative discounted cost [million USD]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+            series.append((t.name, flows["years"], cumulative))
+        jobs.append(FigureJob("cost", "cash_flows", "Life-cycle cost: cumulative discounted cash flows (sec. 2.8)",
+                              "cash_flows", (series,)))
+    curved = [t for t in review.trains if get(t.results, "curving.curves")]
+    if curved:
+        names = [c["name"] for c in curved[0].results["curving"]["curves"][0]["criteria"]]
+        bars = [(t.name, [100 * max(next(c for c in curve["criteria"] if c["name"] == n)["utilisation"]
+                                    for curve in t.results["curving"]["curves"]) for n in names]) for t in curved]
+        jobs.append(FigureJob("curving", "curving_margins",
+                              "Curving safety: worst utilisation of each sec. 2.5 criterion over the "
+                              f"{CRITICAL_CURVES} most demanding curves at the speeds run (100 % = limit)",
+                              "curving_margins",
+                              (names, bars)))
+    for k, t in enumerate([t for t in review.trains if t.results.get("ride")]):
+        worst = t.results["ride"]["summary"]["vertical"]["worst_vehicle"]
+        jobs.append(FigureJob("ride", f"ride_{k}",
+                              f"{t.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top speed "
+                              "against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits (figure 2-3)",
+                              "ride_bands", (t.objects["ride_top"],)))
+    return jobs
 
-    return _figure("cash_flows", "Life-cycle cost: cumulative discounted cash flows (sec. 2.8)", draw)
 
-
-def _curving_figure(review: Review) -> Figure | None:
-    trains = [t for t in review.trains if get(t.results, "curving.curves")]
-    if not trains:
-        return None
-
-    def draw(fig):
-        ax = fig.subplots()
-        names = [c["name"] for c in trains[0].results["curving"]["curves"][0]["criteria"]]
-        width = 0.8 / len(trains)
-        for k, t in enumerate(trains):
-            worst = [max(next(c for c in curve["criteria"] if c["name"] == n)["utilisation"]
-                         for curve in t.results["curving"]["curves"]) for n in names]
-            ax.bar([i + k * width for i in range(len(names))], [100 * w for w in worst], width, label=t.name)
-        ax.axhline(100, color="k", ls="--", lw=1)
-        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(names))], names, rotation=15, fontsize=8)
-        ax.set_ylabel("utilisation of the limit [%]")
-        ax.legend(fontsize=8)
-        ax.grid(axis="y", alpha=0.3)
-
-    return _figure("curving_margins", f"Curving safety: worst utilisation of each sec. 2.5 criterion over the "
-                                      f"{CRITICAL_CURVES} most demanding curves at the speeds run (100 % = limit)",
-                   draw)
+def _draw(job: FigureJob, pool: FigurePool | None) -> bytes | Future[bytes]:
+    """The job's PNG: drawn here, or queued in the pool's workers."""
+    if pool is not None:
+        return pool.render(job.draw, *job.args)
+    return getattr(import_module(FIGURES_MODULE), job.draw)(*job.args)
 
 
 # ----------------------------------------------------------------------------------------------- sections
@@ -314,24 +325,11 @@ def section_performance(review: Review, units: str) -> Section:
             "voltage factor scales the power-limited tractive effort for the line voltage against the train's "
             "nominal; regeneration the line refuses (its receptivity) goes to the brake resistors, else to the "
             "friction brakes."))
-    figures = []
-    if trains:
-        from ipeep.report.zoom import speed_chart
-        from ipeep.tpc.plots import plot_energy, plot_speed
-
-        runs = [t.objects["run"] for t in trains]
-        labels = [t.name for t in trains]
-        speed = _png_from(lambda p: plot_speed(runs, p, labels=labels, units=units), "speed_distance",
-                          "Speed versus distance, with each train's speed limit and the stops")
-        figures.append(Figure(speed.name, speed.caption, speed.png, chart=speed_chart(runs, labels, units)))
-        figures.append(_png_from(lambda p: plot_energy(runs, p, labels=labels), "energy_breakdown",
-                                 "Energy of each run as a flow (ledger of figure A-3): what entered the train, "
-                                 "where it went, and the regeneration returned to the supply"))
     paras = ["Each trainset runs the corridor at minimum time within the civil speed limits and its own curve "
              "speeds, stopping at every station with its dwell (appendix A). Braking curves are integrated "
              "backwards from every restriction and stop with the brakes the train then applies."]
     return Section("performance", "Schedule time and energy", "Report sec. 2.3, appendix A, figure A-3",
-                   tuple(paras), tuple(tables), tuple(figures), _missing(review, "performance"))
+                   tuple(paras), tuple(tables), missing=_missing(review, "performance"))
 
 
 def section_curve_speeds(review: Review, units: str) -> Section:
@@ -353,14 +351,13 @@ def section_curve_speeds(review: Review, units: str) -> Section:
         tables.append(Table("Most restrictive speed of every curve (the criterion that limits it in brackets)",
                             ("Curve", "Position", "Degree", "Superelevation", *(t.name for t in trains)),
                             tuple(rows)))
-    fig = _curve_speed_figure(review, units)
     paras = [f"Train-dependent curve speeds: unbalance speeds (eq. B-1, effective gauge "
              f"{display(corridor.effective_gauge, 'small_length', units)}), the one-third rule on the 2-DOF "
              "carbody model (eqs. B-2 to B-22) with active tilt and secondary stops, and the track restriction; "
              "passive suspensions are held to 3 in and active ones to 6 in of unbalance unless the trainset "
              "states its permitted unbalance (sec. B.5)."]
     return Section("curve_speeds", "Curve speed restrictions", "Report appendix B", tuple(paras), tuple(tables),
-                   (fig,) if fig else (), _missing(review, "curve_speeds"))
+                   missing=_missing(review, "curve_speeds"))
 
 
 def section_cost(review: Review, units: str) -> Section:
@@ -419,9 +416,8 @@ def section_cost(review: Review, units: str) -> Section:
     notes = sorted({n for t in review.trains for n in (get(t.results, "cost.price_years.notes") or [])})
     if notes:
         paras.append("Price years: " + "; ".join(notes) + ".")
-    fig = _cash_flow_figure(review)
     return Section("cost", "Patronage, fleet and life-cycle cost", "Report sec. 2.4, 2.6, 2.8", tuple(paras),
-                   tuple(tables), (fig,) if fig else (), _missing(review, "cost"))
+                   tuple(tables), missing=_missing(review, "cost"))
 
 
 def section_curving(review: Review, units: str) -> Section:
@@ -441,12 +437,11 @@ def section_curving(review: Review, units: str) -> Section:
                     "Criteria: load ratio >= 0.4 with a 15 psf wind, wheel L/V <= 1.0 and Nadal's limit, truck-side "
                     "L/V <= 0.55 + 2300/P_w, lateral wheel force <= the track-shift limit F_c.")] if rows else []
     tables += _modern_curving_tables(review)
-    fig = _curving_figure(review)
     paras = ["The two-axle trucks of every vehicle type with truck data are solved in steady state (appendix C), "
              "leading and trailing, on the curves each train runs at the highest unbalance, and judged on the four "
              "criteria of sec. 2.5; each curve shows the vehicle closest to a limit."]
     return Section("curving", "Safety in curves", "Report sec. 2.5, appendix C", tuple(paras), tuple(tables),
-                   (fig,) if fig else (), _missing(review, "curving"))
+                   missing=_missing(review, "curving"))
 
 
 def _modern_curving_tables(review: Review) -> list[Table]:
@@ -533,7 +528,7 @@ def _track_note(review: Review) -> str:
 
 
 def section_ride(review: Review, units: str) -> Section:
-    rows, figures = [], []
+    rows = []
     for t in review.trains:
         ride = t.results.get("ride")
         if not ride:
@@ -557,14 +552,6 @@ def section_ride(review: Review, units: str) -> Section:
                          f"{summ['vertical']['worst']:.2f} / {summ['vertical']['seat_weighted']:.2f}",
                          f"{summ['lateral']['worst']:.2f} / {summ['lateral']['seat_weighted']:.2f}",
                          "", "", "", "", ""))
-        from ipeep.ride.plots import plot_bands
-
-        result = t.objects["ride_top"]
-        worst = ride["summary"]["vertical"]["worst_vehicle"]
-        figures.append(_png_from(lambda p, result=result: plot_bands(result, p), f"ride_{len(figures)}",
-                                 f"{t.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top "
-                                 "speed against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits "
-                                 "(figure 2-3)"))
     track = _track_note(review)
     tables = [Table("Ride quality of every passenger vehicle type (worst of the positions over the trucks, midcar "
                     "and a seat)",
@@ -579,7 +566,7 @@ def section_ride(review: Review, units: str) -> Section:
              "train's own run. The matrix shows the worst vehicle (named) and the seat-weighted mean; Wz within "
              f"{verdicts.RIDE.tolerance:g} of the baseline counts as similar, as in the qualitative ride criterion."]
     return Section("ride", "Passenger comfort: ride quality", "Report sec. 2.7, appendix D", tuple(paras),
-                   tuple(tables), tuple(figures), _missing(review, "ride"))
+                   tuple(tables), missing=_missing(review, "ride"))
 
 
 def section_crash(review: Review, units: str) -> Section:
@@ -778,7 +765,8 @@ def provenance(review: Review) -> tuple[Table, ...]:
                   tuple(rows)),)
 
 
-def build_document(review: Review, units: str = "us", uncertainty: Any = None) -> ReportDocument:
+def build_document(review: Review, units: str = "us", uncertainty: Any = None,
+                   figures: FigurePool | None = None) -> ReportDocument:
     """The report of a review: summary matrix, findings, a section per criterion, assumptions, provenance.
 
     Parameters
@@ -790,8 +778,18 @@ def build_document(review: Review, units: str = "us", uncertainty: Any = None) -
     uncertainty : UncertaintySummary, optional
         The review under uncertainty (:func:`ipeep.uncertainty.summary.summarize`): its figures join the matrix
         cells and its section the report (:mod:`ipeep.review.uncertainty`).
+    figures : FigurePool, optional
+        Worker processes to draw the figures in (bound to :data:`FIGURES_MODULE`), while the tables are built
+        and the report is written; without one they are drawn here, before the tables.
     """
     loaded = review.loaded
+    jobs = figure_jobs(review, units)
+    drawn = [(job.section, Figure(job.name, job.caption, _draw(job, figures), job.chart)) for job in jobs]
+    sections = []
+    for section in SECTIONS:
+        content = section(review, units)
+        own = tuple(figure for where, figure in drawn if where == content.id)
+        sections.append(dataclasses.replace(content, figures=own) if own else content)
     matrix = summary_matrix(review, units)
     data = review.to_dict()
     data["matrix"] = [{"issue": r.issue, "measure": r.measure, "rule": r.rule,
@@ -806,7 +804,7 @@ def build_document(review: Review, units: str = "us", uncertainty: Any = None) -
         columns=tuple(f"{t.name} (baseline; {_plan(t).label()})" if t is review.baseline
                       else f"{t.name} ({_plan(t).label()})" for t in review.trains),
         matrix=matrix,
-        sections=tuple(section(review, units) for section in SECTIONS),
+        sections=tuple(sections),
         assumptions=assumptions(review),
         provenance=provenance(review),
         data=data,

@@ -5,7 +5,8 @@ object interface with the Agg renderer: no pyplot state).
 writes its figure with :func:`ipeep.io.output.write_bytes_atomic` and returns the path.
 
 The log-log figures are drawn cheaply: fixed major ticks with plain-text labels (no minor tick objects, no
-mathtext) and fixed margins instead of a tight bounding box (which draws the figure twice). That takes a band
+mathtext), fixed margins instead of a tight bounding box (which draws the figure twice) and titles at a fixed
+height (``y=1.0``, where matplotlib would place them, without measuring the axis beneath). That takes a band
 figure from about 1 s to about 0.1 s of CPU, the bulk of ``ipeep review``'s report time (issue 17).
 """
 
@@ -100,7 +101,7 @@ def bands_figure(result: RideResult, *, hours: float = 2.5, units: str = "us") -
         ax.loglog(f, limits[1], "k:", label="Wz = 2.5")
         ax.loglog(f, limits[2], "k-.", label="Janeway 1975 (for JNR Category 1)")
         plotted += limits
-        ax.set_title(f"{direction.capitalize()}, {_speed(result.speed_m_per_s, units)}, {result.track}")
+        ax.set_title(f"{direction.capitalize()}, {_speed(result.speed_m_per_s, units)}, {result.track}", y=1.0)
         ax.set_xlabel("third-octave band centre frequency [Hz]")
         ax.grid(True, alpha=0.3)
     for ax in axes:

@@ -11,6 +11,9 @@ script::
     fig, ax = plt.subplots()
     plot_speed([run_a, run_b], ax=ax, labels=["A", "B"])
 
+Titles of axes with no ticks on top stand at a fixed height (``y=1.0``, where matplotlib would place them),
+which spares matplotlib measuring the axis beneath each title at every draw.
+
 References
 ----------
 .. [1] FRA (1979), *IPEEP Methodology*, sec. A.1.2 (outputs: speed, time, power and energy versus
@@ -133,7 +136,7 @@ def plot_speed(runs: Run | Sequence[Run], path: str | Path | None = None, *, ax:
     ax.set_ylim(0, top)
     ax.set_xlabel(xl)
     ax.set_ylabel(sl)
-    ax.set_title(f"Speed versus distance: {first.summary['route']}")
+    ax.set_title(f"Speed versus distance: {first.summary['route']}", y=1.0)
     ax.legend(loc="lower right", fontsize=7, ncols=2)
     return _done(ax, path)
 
@@ -441,7 +444,7 @@ def plot_energy(runs: Run | Sequence[Run], path: str | Path | None = None, *, ax
     ax.set_yticks(ticks, ticklabels, fontsize=8)
     ax.invert_yaxis()
     ax.set_xlabel("energy [kWh]")
-    ax.set_title("Energy: where the input went (figure A-3 ledger)")
+    ax.set_title("Energy: where the input went (figure A-3 ledger)", y=1.0)
     ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     return _done(ax, path)
 

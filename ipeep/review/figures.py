@@ -1,0 +1,151 @@
+"""The review report's figures, each drawn from plain data (lists, runs, ride results) straight to PNG bytes.
+
+Every function here is a picklable job for :class:`ipeep.report.pool.FigurePool`, which runs them in worker
+processes beside the models and the report's tables; :func:`ipeep.review.build.build_document` calls them in
+the main process when given no pool. They draw cheaply (issue 17): the matplotlib object interface on an
+Agg canvas with fixed margins instead of a tight bounding box (which lays the figure out twice); the energy
+flow alone keeps a tight box, for its tick labels carry the trainsets' names, of any length.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ipeep.ride.comfort import RideResult
+from ipeep.ride.plots import bands_figure
+from ipeep.tpc.plots import plot_energy, plot_speed
+from ipeep.tpc.run import Run
+
+DPI = 110
+"""Resolution of every figure of the report [dots per inch]."""
+
+
+def png(fig: Figure, *, tight: bool = False) -> bytes:
+    """The figure as PNG bytes from the Agg canvas, at its own size and margins unless ``tight``.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    tight : bool
+        Crop to the drawn content (a second layout pass): for a figure whose text widths are not known ahead.
+    """
+    FigureCanvasAgg(fig)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI, **({"bbox_inches": "tight"} if tight else {}))
+    return buf.getvalue()
+
+
+def speed_distance(runs: Sequence[Run], labels: Sequence[str], units: str) -> bytes:
+    """Speed versus distance of the runs with their limits and the stops (:func:`ipeep.tpc.plots.plot_speed`).
+
+    Parameters
+    ----------
+    runs : sequence of Run
+        The trainsets' runs over the corridor.
+    labels : sequence of str
+        Their names.
+    units : {"us", "si"}
+        Axis units.
+    """
+    fig = Figure(figsize=(12, 4.5))
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.12, top=0.92)
+    plot_speed(list(runs), ax=fig.subplots(), labels=labels, units=units)
+    return png(fig)
+
+
+def energy_breakdown(runs: Sequence[Run], labels: Sequence[str]) -> bytes:
+    """The energy ledger of each run as a flow (:func:`ipeep.tpc.plots.plot_energy`).
+
+    Parameters
+    ----------
+    runs : sequence of Run
+        The trainsets' runs.
+    labels : sequence of str
+        Their names.
+    """
+    fig = Figure(figsize=(10, 1.6 + 1.3 * len(runs)))
+    plot_energy(list(runs), ax=fig.subplots(), labels=labels)
+    return png(fig, tight=True)
+
+
+def curve_speeds(series: Sequence[tuple[str, Sequence[float], Sequence[float]]], distance_unit: str,
+                 speed_unit: str) -> bytes:
+    """The most restrictive speed of each curve against its position, one marker series per trainset.
+
+    Parameters
+    ----------
+    series : sequence of (name, positions, speeds)
+        Per trainset, the curves' start positions and restrictive speeds in display units.
+    distance_unit, speed_unit : str
+        The display units' symbols (``mi``, ``mph``).
+    """
+    fig = Figure(figsize=(10, 4))
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.12, top=0.97)
+    ax = fig.subplots()
+    for name, xs, speeds in series:
+        ax.plot(xs, speeds, "o", ms=4, label=name)
+    ax.set_xlabel(f"position [{distance_unit}]")
+    ax.set_ylabel(f"restrictive curve speed [{speed_unit}]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return png(fig)
+
+
+def cash_flows(series: Sequence[tuple[str, Sequence[float], Sequence[float]]]) -> bytes:
+    """Cumulative discounted cash flows of the life-cycle cost, one line per trainset.
+
+    Parameters
+    ----------
+    series : sequence of (name, years, cumulative million USD)
+        Per trainset, the cash flow years and the running total of the discounted costs [million USD].
+    """
+    fig = Figure(figsize=(10, 4))
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.12, top=0.97)
+    ax = fig.subplots()
+    for name, years, cumulative in series:
+        ax.plot(years, cumulative, marker=".", label=name)
+    ax.set_xlabel("year")
+    ax.set_ylabel("cumulative discounted cost [million USD]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return png(fig)
+
+
+def curving_margins(criteria: Sequence[str], bars: Sequence[tuple[str, Sequence[float]]]) -> bytes:
+    """Worst utilisation of each curving criterion, a group of bars per criterion, one bar per trainset.
+
+    Parameters
+    ----------
+    criteria : sequence of str
+        The criteria's names (the groups).
+    bars : sequence of (name, utilisations)
+        Per trainset, its worst utilisation of each criterion [%].
+    """
+    fig = Figure(figsize=(10, 4))
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.14, top=0.97)
+    ax = fig.subplots()
+    width = 0.8 / len(bars)
+    for k, (name, worst) in enumerate(bars):
+        ax.bar([i + k * width for i in range(len(criteria))], worst, width, label=name)
+    ax.axhline(100, color="k", ls="--", lw=1)
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(criteria))], criteria, rotation=15, fontsize=8)
+    ax.set_ylabel("utilisation of the limit [%]")
+    ax.legend(fontsize=8)
+    ax.grid(axis="y", alpha=0.3)
+    return png(fig)
+
+
+def ride_bands(result: RideResult) -> bytes:
+    """Third-octave rms accelerations against the comfort limits (:func:`ipeep.ride.plots.bands_figure`).
+
+    Parameters
+    ----------
+    result : RideResult
+        The ride result of one vehicle at one speed.
+    """
+    return png(bands_figure(result))
