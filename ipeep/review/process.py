@@ -222,17 +222,18 @@ def step_compatibility(train: TrainReview, ctx: ReviewContext) -> None:
 
 
 def step_curve_speeds(train: TrainReview, ctx: ReviewContext) -> None:
-    from ipeep.curves import curve_restrictions, curve_table
+    from ipeep.curves import curve_table
 
     if not ctx.loaded.study.use_curve_speeds or not ctx.corridor.curves:
         train.objects["restrictions"] = []
         train.missing.setdefault("curve_speeds", "the study applies civil limits only" if ctx.corridor.curves
                                  else "the corridor lists no curves")
         return
-    train.objects["restrictions"] = curve_restrictions(train.reviewed, ctx.corridor)
     if passenger_vehicle(train.reviewed) is None:
         train.missing["curve_speeds"] = "no vehicle has a suspension block: unbalance speeds only (appendix B)"
+    # one table gives both the report's columns and the TPC's restrictions (what curve_restrictions returns)
     table = curve_table([train.reviewed], ctx.corridor)
+    train.objects["restrictions"] = sorted(table.restrictions(), key=lambda r: r.start_m)
     train.objects["curve_table"] = table
     train.results["curve_speeds"] = table.to_dict()
 
