@@ -2,9 +2,13 @@
 
 Targets: issue 17 (target 6), ``ipeep review`` of the bundled NEC study <= 2.5 s end to end from the CLI;
 issue 8, every bundled review well under 60 s. Prints, for the NEC study from the CLI in a fresh process, the
-best wall and CPU time (user + system of the child process) of ``--repeat`` runs against the 2.5 s target,
-then for every bundled study the in-process split into load, models and report (median wall time), each
-with the machine's load average: on a shared machine compare the CPU time with the target.
+best wall and CPU time of ``--repeat`` runs against the 2.5 s target (CPU: user + system of the command and
+of its figure workers, :mod:`ipeep.report.pool`), then for every bundled study the in-process split into
+load, models and report (median CPU time; figures drawn in the process, no pool), each with the machine's
+load average: on a shared machine compare the CPU time with the target, and the wall time only when idle.
+
+The CLI runs with its compiled bytecode cached (``PYTHONPYCACHEPREFIX`` in a temporary folder, after one
+unmeasured run), as an installed package has it, even where ``PYTHONDONTWRITEBYTECODE`` is set.
 
 Run: ``python benchmarks/review_speed.py [--repeat N]``.
 """
@@ -30,24 +34,27 @@ from ipeep.review.process import review_study
 TARGET_CLI_S = 2.5
 
 
-def time_cli(out: Path) -> tuple[float, float]:
-    """Wall and CPU time [s] of ``ipeep review -o out`` (bundled NEC study) in a fresh interpreter."""
+def time_cli(out: Path, env: dict[str, str]) -> tuple[float, float]:
+    """Wall and CPU time [s] of ``ipeep review -o out`` (bundled NEC study) in a fresh interpreter, its figure
+    workers' CPU time included."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "ipeep", "review", "-o", str(out)], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([sys.executable, "-m", "ipeep", "review", "-o", str(out)], check=True, stdout=subprocess.DEVNULL,
+                   env=env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def time_study(path: Path, out: Path) -> dict[str, float]:
-    t0 = time.perf_counter()
+    """CPU time [s] of loading a study, reviewing it and writing its report in this process."""
+    t0 = time.process_time()
     loaded = load_study(path)
-    t1 = time.perf_counter()
+    t1 = time.process_time()
     review = review_study(loaded)
-    t2 = time.perf_counter()
+    t2 = time.process_time()
     write_report(build_document(review), out)
-    t3 = time.perf_counter()
+    t3 = time.process_time()
     return {"load": t1 - t0, "models": t2 - t1, "report": t3 - t2, "total": t3 - t0}
 
 
@@ -57,8 +64,11 @@ def main() -> None:
     args = parser.parse_args()
     studies = {rel: p for rel, p in bundled_files().items() if rel.startswith("studies/")}
     with tempfile.TemporaryDirectory() as tmp:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        env["PYTHONPYCACHEPREFIX"] = str(Path(tmp) / "pycache")
+        time_cli(Path(tmp) / "warm-up", env)
         load_before = os.getloadavg()[0]
-        cli = [time_cli(Path(tmp) / f"cli{k}") for k in range(args.repeat)]
+        cli = [time_cli(Path(tmp) / f"cli{k}", env) for k in range(args.repeat)]
         wall, cpu = min(w for w, _ in cli), min(c for _, c in cli)
         print(f"ipeep review (bundled NEC study, CLI, fresh process), best of {args.repeat}: {wall:.2f} s wall, "
               f"{cpu:.2f} s CPU; target <= {TARGET_CLI_S:g} s: CPU {cpu / TARGET_CLI_S:.2f} x target "
@@ -66,8 +76,9 @@ def main() -> None:
         for rel, path in studies.items():
             runs = [time_study(path, Path(tmp) / path.stem) for _ in range(args.repeat)]
             med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
-            print(f"{rel:32s} median of {args.repeat}: total {med['total']:.2f} s "
-                  f"(load {med['load']:.2f}, models {med['models']:.2f}, report {med['report']:.2f})")
+            print(f"{rel:32s} median of {args.repeat}: total {med['total']:.2f} s CPU "
+                  f"(load {med['load']:.2f}, models {med['models']:.2f}, report {med['report']:.2f}; "
+                  f"load average {os.getloadavg()[0]:.1f})")
 
 
 if __name__ == "__main__":
