@@ -2,9 +2,11 @@
 
 An executor takes a function of ``(context, chunk)`` (a chunk is a list of cases) and yields each chunk's
 records as soon as that chunk completes, in whatever order chunks finish. The context (base models and case
-function) is sent once per chunk to the pool and scattered once to a Dask cluster. At most a few chunks per
-worker are in flight, so an interrupted sweep loses little and memory stays bounded. Dask is imported only
-when a Dask executor is made.
+function) is pickled once per sweep for the pool (:class:`Shipped`: each worker unpickles it once and keeps it
+for the chunks that follow) and scattered once to a Dask cluster. At most a few chunks per worker are in flight,
+so an interrupted sweep loses little and memory stays bounded. Workers pay the first-use costs (imports, the
+unit registry, the compiled kernels) before their first case (:mod:`ipeep.sweep.preload`). Dask is imported
+only when a Dask executor is made.
 """
 
 from __future__ import annotations
@@ -14,8 +16,11 @@ import itertools
 import math
 import multiprocessing
 import os
+import pickle
+import secrets
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent import futures
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -25,8 +30,12 @@ T = TypeVar("T")
 ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
 
 IN_FLIGHT_PER_WORKER = 2
+CHUNKS_PER_WORKER = 8
+"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`): enough
+that the last chunks leave little tail, and a small plan runs in chunks of one case, spread over every worker."""
 MAX_CHUNK = 64
-PRELOAD = ("ipeep.sweep.cases", "ipeep.tpc", "ipeep.curves", "ipeep.tpc.run", "ipeep.tpc.jit_preload")
+PRELOAD = ("ipeep.sweep.preload",)
+"""Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
 
 
 def chunked(items: Sequence[T], size: int) -> list[list[T]]:
@@ -37,8 +46,50 @@ def chunked(items: Sequence[T], size: int) -> list[list[T]]:
 
 
 def default_chunk_size(cases: int, workers: int) -> int:
-    """About four chunks per worker, at most ``MAX_CHUNK`` cases each (small per-case overhead, fair balance)."""
-    return max(1, min(MAX_CHUNK, math.ceil(cases / (4 * max(1, workers)))))
+    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each (small per-chunk
+    overhead: the context goes to each worker once per sweep; fair balance)."""
+    return max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * max(1, workers)))))
+
+
+@dataclass(frozen=True)
+class Shipped:
+    """A sweep context pickled once by the parent, with a token new to each sweep.
+
+    Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
+    only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
+    and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
+    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
+    the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
+    """
+
+    token: str
+    payload: bytes
+
+    @classmethod
+    def of(cls, context: Any) -> Shipped:
+        return cls(secrets.token_hex(16), pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL))
+
+
+_received: dict[str, Any] = {}
+"""The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
+
+
+def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
+    """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
+    context = _received.get(shipped.token)
+    if context is None:
+        context = pickle.loads(shipped.payload)
+        _received.clear()
+        _received[shipped.token] = context
+    return fn(context, chunk)
+
+
+def call_warmed(fn: ChunkFunction, context: Any, chunk: list[Any]) -> list[dict[str, Any]]:
+    """``fn(context, chunk)`` on a Dask worker, after the worker's first-use costs are paid (importing
+    :mod:`ipeep.sweep.preload` pays them at the worker's first chunk; later imports are free)."""
+    import ipeep.sweep.preload  # noqa: F401
+
+    return fn(context, chunk)
 
 
 class Executor:
@@ -98,10 +149,11 @@ class PoolExecutor(Executor):
         pending: set[futures.Future] = set()
         todo = iter(chunks)
         limit = IN_FLIGHT_PER_WORKER * self.workers
+        shipped = Shipped.of(context)
         try:
             while True:
                 for chunk in todo:
-                    pending.add(self._pool.submit(fn, context, chunk))
+                    pending.add(self._pool.submit(call_shipped, fn, shipped, chunk))
                     if len(pending) >= limit:
                         break
                 if not pending:
@@ -121,18 +173,41 @@ class PoolExecutor(Executor):
         float or None
             None where ``/proc`` is not available (not Linux).
         """
+        times = self.worker_cpu_times()
+        return None if times is None else sum(times.values())
+
+    def worker_cpu_times(self) -> dict[int, float] | None:
+        """CPU time [s] each live worker process has used so far, by process id.
+
+        Read from ``/proc/PID/task/*/schedstat`` (each thread's time on a CPU, in nanoseconds) where the kernel
+        keeps it, else from ``/proc/PID/stat`` (user plus system time, in clock ticks of 10 ms).
+
+        Returns
+        -------
+        dict of int to float, or None
+            None where ``/proc`` is not available (not Linux).
+        """
         processes = getattr(self._pool, "_processes", None) or {}
-        total = 0.0
-        for pid in list(processes):
-            try:
-                fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                return None
-            total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-        return total
+        times = {pid: _cpu_seconds(pid) for pid in list(processes)}
+        return None if None in times.values() else times  # type: ignore[return-value]
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _cpu_seconds(pid: int) -> float | None:
+    """CPU time [s] of a live process: its threads' ``schedstat`` (ns), else ``stat`` (ticks); None off Linux."""
+    try:
+        threads = [int(t.read_text().split()[0]) for t in Path(f"/proc/{pid}/task").glob("*/schedstat")]
+    except (OSError, ValueError, IndexError):
+        threads = []
+    if threads:
+        return sum(threads) * 1e-9
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 class DaskExecutor(Executor):
@@ -178,14 +253,15 @@ class DaskExecutor(Executor):
         shared = self._client.scatter(context, broadcast=True)
         todo = iter(chunks)
         limit = IN_FLIGHT_PER_WORKER * self.workers
-        first = [self._client.submit(fn, shared, chunk, pure=False) for chunk in itertools.islice(todo, limit)]
+        first = [self._client.submit(call_warmed, fn, shared, chunk, pure=False)
+                 for chunk in itertools.islice(todo, limit)]
         flow = as_completed(first)
         try:
             for future in flow:
                 result = future.result()
                 nxt = next(todo, None)
                 if nxt is not None:
-                    flow.add(self._client.submit(fn, shared, nxt, pure=False))
+                    flow.add(self._client.submit(call_warmed, fn, shared, nxt, pure=False))
                 future.release()
                 yield result
         finally:
