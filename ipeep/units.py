@@ -269,13 +269,13 @@ def _parse_text(value: str, kind: str) -> float:
     """Parse quantity text to SI.
 
     Text of the form "number unit" (with no sum or difference in the unit) is the number times the unit's SI
-    scale, which pint works out once per unit and kind; anything else, temperatures (offset units) and every
+    scale, which pint works out once per unit and kind; anything else, temperatures in offset units and every
     error go through pint in full. Both are cached, and pint's answers for the bundled files' units and texts are
     read from :data:`UNIT_TABLE` without importing pint.
     """
     check_quantity_text(value)
     match = _NUMBER_UNIT.fullmatch(value)
-    if match is not None and kind != "temperature":
+    if match is not None and (kind != "temperature" or match.group(2) in _unit_table().get("scale", {}).get(kind, {})):
         try:
             magnitude = float(match.group(1)) * _unit_scale(match.group(2), kind)
         except InputError:
@@ -386,9 +386,12 @@ def convert(value_si: float, kind: str, units: str = "us") -> tuple[float, str]:
     if not target or target == spec.si_unit:
         return value_si, unit_symbol(target)
     known = _unit_table().get("convert", {}).get(kind, {}).get(units)
-    if known is not None:
+    if known is not None and len(known) == 2:
         factor, symbol = known
         return value_si * factor, symbol
+    if known is not None:  # an offset unit, converted as pint's OffsetConverter does
+        scale, offset, symbol = known
+        return (value_si - offset) / scale, symbol
     return _convert_with_pint(value_si, kind, target)
 
 
@@ -425,15 +428,17 @@ def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
     ----------
     texts : iterable of str
         Quantity texts (``"120 mph"``); each unit written in one of the forms :func:`parse_quantity` reads as
-        "number unit" is looked up for every kind whose dimension it has.
+        "number unit" is looked up for every kind whose dimension it has, as are the SI, US and display units of
+        every kind (those of a dumped document, :func:`format_si`).
 
     Returns
     -------
     dict
         ``scale[kind][unit]``: the SI value of one unit [SI]; ``convert[kind][units]``: the factor from SI to
-        the display unit and its symbol, so that ``value * factor`` is what pint's ``to`` gives;
-        ``symbol[unit]``: the printed symbol of a unit; ``whole[kind][text]``: the SI value of a text that is
-        not "number unit" (a sum, ``"2 h + 40 min"``) or is a temperature (offset units are not a scale) [SI];
+        the display unit and its symbol, so that ``value * factor`` is what pint's ``to`` gives (for a temperature,
+        pint's scale and offset: ``(value - offset) / scale``); ``symbol[unit]``: the printed symbol of a unit;
+        ``whole[kind][text]``: the SI value of a text that is not "number unit" (a sum, ``"2 h + 40 min"``) or is
+        a temperature (offset units are not a scale) [SI];
         ``pint``: the version that answered.
 
     References
@@ -442,7 +447,8 @@ def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
     """
     import pint
 
-    units = set()
+    units = {unit for spec in KINDS.values() for unit in (spec.si_unit, spec.us_unit, spec.si_display) if unit}
+    units.add("rad")  # what format_si writes for an angle: dumped documents are read back without pint too
     for text in texts:
         match = _NUMBER_UNIT.fullmatch(text)
         if match is not None and match.group(2).strip() and len(text) <= MAX_QUANTITY_CHARS:
@@ -457,11 +463,11 @@ def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
                 continue
     scale: dict[str, dict[str, float]] = {}
     for kind in KINDS:
-        if kind == "temperature":
-            continue
         for unit in sorted(units):
             try:
                 value = _parse_with_pint(f"1 {unit}", kind)
+                if kind == "temperature" and _parse_with_pint(f"0 {unit}", kind) != 0.0:
+                    continue  # an offset unit (degF, degC) is not a scale
             except InputError:
                 continue
             scale.setdefault(kind, {})[unit] = value
@@ -473,6 +479,10 @@ def build_unit_table(texts: Iterable[str]) -> dict[str, Any]:
                 symbols[target] = f"{registry().Unit(target):~P}"
             if target and target != spec.si_unit and kind != "temperature":
                 convert_table.setdefault(kind, {})[units_name] = list(_convert_with_pint(1.0, kind, target))
+            elif target and kind == "temperature":  # from kelvin: (T - offset) / scale
+                converter = registry()._units[registry().get_name(target)].converter
+                convert_table.setdefault(kind, {})[units_name] = [
+                    float(converter.scale), float(converter.offset), _convert_with_pint(0.0, kind, target)[1]]
     return {"provenance": "pint's own answers, written by `python -m ipeep.io.unit_table`: ipeep reads them instead of "
                           "importing pint; tests/test_units.py checks every entry against pint",
             "pint": pint.__version__, "scale": scale, "whole": {k: v for k, v in whole.items() if v},

@@ -167,9 +167,16 @@ def test_a_run_on_bundled_data_does_not_import_pint():
     assert out.stdout.split() == ["False", "False"]
 
 
+@given(st.floats(min_value=0.0, max_value=1e4, allow_nan=False))
+def test_temperatures_are_displayed_as_pint_converts_them(kelvin):
+    from ipeep.units import _convert_with_pint
+
+    for units, target in (("us", "degF"), ("si", "degC")):
+        assert convert(kelvin, "temperature", units) == _convert_with_pint(kelvin, "temperature", target)
+
+
 def test_units_outside_the_table_go_to_pint():
     from ipeep.units import _unit_table
 
     assert "yard" not in str(_unit_table())
     assert parse_quantity("3 yard", "distance") == pytest.approx(3 * 0.9144, rel=1e-15)
-    assert convert(1.0, "temperature", "us") == (pytest.approx(-457.87), "°F")
