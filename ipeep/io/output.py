@@ -9,7 +9,8 @@ folder. A folder holding anything else is refused unless the caller forces it; f
 beside the others, never overwrites a file it did not write and deletes nothing it did not write. Folders left
 beside the target by a killed run are recognised by name and marker and restored or removed on the next run.
 
-Output files named on the command line (``--json``, ``--csv``, ``--xlsx``, ``import -o``) follow the same rule
+Output files named on the command line (``--json``, ``--csv``, ``--xlsx``, ``import -o``, each plot of a
+``--plot`` folder) follow the same rule
 through a record of what ipeep wrote: :func:`claim_output_file` refuses an existing file unless the record holds
 its exact content (its SHA-256) at that path, so ipeep replaces its own results but never a file it did not
 write, or one edited since. The record, :func:`written_record`, lives in the user's state folder.
@@ -103,7 +104,8 @@ def claim_output_file(path: str | Path) -> Path:
     path = check_output_file(path)
     key = str(path.absolute())
     if path.exists():
-        if _read_record().get(key) != _digest(path):
+        digest = _digest(path)
+        if digest is None or _read_record().get(key) != digest:
             raise OutputError("exists and was not written by ipeep (or was changed since ipeep wrote it); ipeep "
                               "does not overwrite it: remove it, or name a new file", file=str(path))
     _CLAIMED.add(key)

@@ -245,6 +245,9 @@ def test_the_record_of_written_files_is_bounded_and_keeps_the_newest(tmp_path, m
     output.claim_output_file(paths[-1])  # remembered: may be replaced
     with pytest.raises(OutputError, match="was not written by ipeep"):
         output.claim_output_file(paths[0])  # forgotten: refused, never lost
+    monkeypatch.setattr(output, "MAX_HASHED_BYTES", 4)
+    with pytest.raises(OutputError, match="was not written by ipeep"):
+        output.claim_output_file(paths[-1])  # too large to be read back: refused too
 
 
 def test_plots_into_a_user_folder_keep_the_users_files(tmp_path):
