@@ -106,8 +106,13 @@ def claim_output_file(path: str | Path) -> Path:
     if path.exists():
         digest = _digest(path)
         if digest is None or _read_record().get(key) != digest:
+            record = written_record()
+            folder = next((p for p in record.parents if p.exists()), record.parent)
+            hint = "" if os.access(folder, os.W_OK) else (
+                f" (ipeep cannot keep its record of the files it wrote in {record.parent}: set IPEEP_STATE_DIR to a "
+                "writable folder)")
             raise OutputError("exists and was not written by ipeep (or was changed since ipeep wrote it); ipeep "
-                              "does not overwrite it: remove it, or name a new file", file=str(path))
+                              f"does not overwrite it: remove it, or name a new file{hint}", file=str(path))
     _CLAIMED.add(key)
     return path
 

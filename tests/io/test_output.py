@@ -267,3 +267,14 @@ def test_plots_into_a_user_folder_keep_the_users_files(tmp_path):
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2 and "was not written by ipeep" in result.output
     assert mine.read_bytes() == b"my figure"
+
+
+def test_a_record_that_cannot_be_kept_is_named_in_the_refusal(tmp_path, monkeypatch):
+    state = tmp_path / "state"
+    state.mkdir()
+    monkeypatch.setenv("IPEEP_STATE_DIR", str(state / "ipeep"))
+    monkeypatch.setattr(output.os, "access", lambda path, mode: Path(path) != state)
+    out = tmp_path / "out.json"
+    out.write_text("{}")
+    with pytest.raises(OutputError, match="cannot keep its record .* set IPEEP_STATE_DIR"):
+        output.claim_output_file(out)
