@@ -452,17 +452,35 @@ def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
         train.objects["rating_plan"] = plan
         train.results["rating_basis"] = plan.to_dict()
         for label, step in steps:
-            try:
-                step(train, ctx)
-            except InputError as exc:
-                raise InputError([type(p)(f"{trainset.name}, {label}: {p.message}", p.field, p.file)
-                                  for p in exc.problems]) from None
+            run_step(train, label, step, ctx)
             if progress is not None:
                 progress(f"{trainset.name}: {label}")
         if role == "baseline":
             ctx.baseline = train
         trains.append(train)
     return Review(loaded, trains)
+
+
+def run_step(train: TrainReview, label: str, step: Step, ctx: ReviewContext) -> None:
+    """Run one step of figure 2-1 for a train; its input problems are reported with the train's name and the
+    step's label.
+
+    Parameters
+    ----------
+    train : TrainReview
+        The train under review (its results and objects are filled in).
+    label : str
+        The step's label (:data:`STEPS`).
+    step : callable
+        The step.
+    ctx : ReviewContext
+        The review's shared context.
+    """
+    try:
+        step(train, ctx)
+    except InputError as exc:
+        raise InputError([type(p)(f"{train.name}, {label}: {p.message}", p.field, p.file)
+                          for p in exc.problems]) from None
 
 
 def steps_until(until: str | None) -> tuple[tuple[str, Step], ...]:

@@ -135,7 +135,14 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
     from ipeep.io.loader import parse
     from ipeep.model import Corridor, Study, Trainset
     from ipeep.review.measures import measures
-    from ipeep.review.process import ReviewContext, TrainReview, convert_rating, rating_plans, steps_until
+    from ipeep.review.process import (
+        ReviewContext,
+        TrainReview,
+        convert_rating,
+        rating_plans,
+        run_step,
+        steps_until,
+    )
 
     memo = {} if memo is None else memo
     started = time.process_time()
@@ -182,11 +189,7 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
             written: set[tuple[str, str]] = set()
             for label, step in todo:
                 before = _entries(train)
-                try:
-                    step(train, ctx)
-                except InputError as exc:
-                    raise InputError([type(p)(f"{name}, {label}: {p.message}", p.field, p.file)
-                                      for p in exc.problems]) from None
+                run_step(train, label, step, ctx)
                 if label not in PHYSICAL_STEPS:
                     written |= _entries(train) - before
             if hit is None:
