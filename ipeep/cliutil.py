@@ -100,47 +100,11 @@ class Units(StrEnum):
 UnitsOption = Annotated[Units, typer.Option("--units", help="units of printed output: us (the report's) or si")]
 
 
-def output_file_callback(value: Path | None) -> Path | None:
-    """Check an output file option when the command line is read, before any model runs: it must be writable and
-    either new or a file ipeep wrote (:func:`ipeep.io.output.claim_output_file`)."""
-    if value is not None:
-        from ipeep.io.output import claim_output_file
-
-        try:
-            claim_output_file(value)
-        except OutputError as exc:
-            raise typer.BadParameter(str(exc.problems[0])) from None
-    return value
-
-
-def output_folder_callback(value: Path | None) -> Path | None:
-    """Check a folder option for loose output files (``--plot DIR``) when the command line is read
-    (:func:`ipeep.io.output.claim_output_folder_files`)."""
-    if value is not None:
-        from ipeep.io.output import claim_output_folder_files
-
-        try:
-            claim_output_folder_files(value)
-        except OutputError as exc:
-            raise typer.BadParameter(str(exc.problems[0])) from None
-    return value
-
-
-def output_folder_option(flag: str, help: str) -> Any:
-    """The type of a folder option for loose output files, checked by :func:`output_folder_callback`.
-
-    Parameters
-    ----------
-    flag : str
-        The option, e.g. ``"--plot"``.
-    help : str
-        Its help text.
-    """
-    return Annotated[Path | None, typer.Option(flag, help=help, callback=output_folder_callback)]
-
-
-def output_file_option(flag: str, help: str) -> Any:
-    """The type of an output file option ``flag``, checked by :func:`output_file_callback`.
+def output_option(flag: str, help: str, *, folder: bool = False) -> Any:
+    """The type of an output option, checked when the command line is read, before any model runs: a file must
+    be writable and either new or one ipeep wrote (:func:`ipeep.io.output.claim_output_file`); a folder of loose
+    outputs (``--plot DIR``) must be a folder, and each file ipeep writes in it follows the same rule
+    (:func:`ipeep.io.output.claim_output_folder_files`).
 
     Parameters
     ----------
@@ -148,11 +112,24 @@ def output_file_option(flag: str, help: str) -> Any:
         The option, e.g. ``"--csv"``.
     help : str
         Its help text.
+    folder : bool
+        The option names a folder of loose output files rather than a file.
     """
-    return Annotated[Path | None, typer.Option(flag, help=help, callback=output_file_callback)]
+
+    def check(value: Path | None) -> Path | None:
+        if value is not None:
+            from ipeep.io.output import claim_output_file, claim_output_folder_files
+
+            try:
+                (claim_output_folder_files if folder else claim_output_file)(value)
+            except OutputError as exc:
+                raise typer.BadParameter(str(exc.problems[0])) from None
+        return value
+
+    return Annotated[Path | None, typer.Option(flag, help=help, callback=check)]
 
 
-JsonOption = output_file_option("--json", "write machine-readable SI results to PATH")
+JsonOption = output_option("--json", "write machine-readable SI results to PATH")
 
 
 def report_input_error(exc: InputError) -> None:

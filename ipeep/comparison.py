@@ -28,8 +28,7 @@ from ipeep.cliutil import (
     command,
     console,
     load_as,
-    output_file_option,
-    output_folder_option,
+    output_option,
 )
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
@@ -165,14 +164,14 @@ def _hms(seconds: float) -> str:
 def cli(
     files: Annotated[list[Path], typer.Argument(help="trainset files or bundled names, then the corridor")],
     json_path: JsonOption = None,
-    csv_path: output_file_option("--csv", "write every train's trajectory (SI columns, a 'train' column) to PATH")
+    csv_path: output_option("--csv", "write every train's trajectory (SI columns, a 'train' column) to PATH")
     = None,
     every: Annotated[str | None, typer.Option("--every", help="with --csv/--xlsx: rows every N s or N m, e.g. "
                                                               "'1 s' or '100 m' (default the integrator's nodes)")]
     = None,
-    xlsx_path: output_file_option("--xlsx", "write an Excel workbook: the table and one sheet per train's "
+    xlsx_path: output_option("--xlsx", "write an Excel workbook: the table and one sheet per train's "
                                             "trajectory") = None,
-    plot_dir: output_folder_option("--plot", "write overlaid plots (PNG) into DIR") = None,
+    plot_dir: output_option("--plot", "write overlaid plots (PNG) into DIR", folder=True) = None,
     step: Annotated[float, typer.Option("--step", help="nominal time step [s] at the speed limit")] = DEFAULT_STEP_S,
     units: UnitsOption = Units.us,
     civil_only: Annotated[bool, typer.Option("--civil-only", help="ignore the appendix-B curve speeds")] = False,

@@ -12,7 +12,7 @@ from rich import box
 from rich.console import Console
 from rich.table import Table
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_file_option
+from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, load_as, output_option
 from ipeep.curves.table import CRITERIA, CurveTable, curve_label, curve_table
 from ipeep.curves.unbalance import UNBALANCES_M
 from ipeep.model.corridor import Corridor
@@ -95,7 +95,7 @@ def curve_speeds(
     files: Annotated[list[Path], typer.Argument(help="TRAIN... ROUTE: one or more trainset files, then a corridor",
                                                 metavar="TRAIN... ROUTE")],
     json_path: JsonOption = None,
-    csv_path: output_file_option("--csv", "write one SI row per curve and vehicle to PATH") = None,
+    csv_path: output_option("--csv", "write one SI row per curve and vehicle to PATH") = None,
     units: UnitsOption = Units.us,
     limit: Annotated[Limit, typer.Option("--limit", help="one-third rule reading: loose (10 in), strict "
                                                          "(28.25 in / 3), 8.25in")] = Limit.loose,

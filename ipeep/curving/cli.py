@@ -10,7 +10,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from ipeep.cliutil import JsonOption, UnitsOption, command, console, load_vehicle_or_trainset, output_folder_option
+from ipeep.cliutil import JsonOption, UnitsOption, command, console, load_vehicle_or_trainset, output_option
 from ipeep.errors import InputError
 from ipeep.units import INCH_M, display, parse_quantity
 
@@ -92,7 +92,7 @@ def curving(
     = None,
     route: Annotated[Path | None, typer.Option("--route", help="assess every curve of this corridor")] = None,
     sweep: Annotated[bool, typer.Option("--sweep", help="safety map over curvature and unbalance")] = False,
-    plot: output_folder_option("--plot", "folder for the sweep's plots") = None,
+    plot: output_option("--plot", "folder for the sweep's plots", folder=True) = None,
     json_path: JsonOption = None,
     units: UnitsOption = "us",
 ) -> None:

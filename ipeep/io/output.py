@@ -135,7 +135,7 @@ def claim_output_folder_files(folder: str | Path) -> Path:
     folder = Path(folder)
     if folder.exists() and not folder.is_dir():
         raise OutputError("is a file; name a folder for the plots", file=str(folder))
-    _check_writable_parent(folder / "x")
+    _check_writable_parent(folder / MARKER)
     _CLAIMED_FOLDERS.add(str(folder.absolute()))
     return folder
 

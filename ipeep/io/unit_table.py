@@ -16,14 +16,11 @@ def bundled_texts() -> list[str]:
     """Every string value of the bundled input files and every text default of the schemas."""
     import yaml
 
-    import ipeep.model.corridor  # noqa: F401  (the schemas, defined on import)
-    import ipeep.model.study  # noqa: F401
-    import ipeep.model.sweep  # noqa: F401
-    import ipeep.model.trainset  # noqa: F401
-    import ipeep.model.vehicle  # noqa: F401
     from ipeep.data import DATA_DIR
+    from ipeep.io.loader import input_kinds
     from ipeep.model.base import Spec
 
+    input_kinds()  # imports every schema, so that every subclass of Spec is defined
     texts: list[str] = []
     models = [Spec]
     while models:

@@ -16,7 +16,7 @@ from ipeep.cliutil import (
     command,
     console,
     load_vehicle_or_trainset,
-    output_folder_option,
+    output_option,
 )
 from ipeep.errors import InputError
 from ipeep.units import MPH_M_PER_S, display, parse_quantity
@@ -59,7 +59,7 @@ def ride(
         "--track", help="track spectrum name or spectrum file (default: the corridor's, else nec-1975)")] = None,
     corridor: Annotated[Path | None, typer.Option(
         "--corridor", help="corridor file: its track stiffness, damping and spectrum (track_quality)")] = None,
-    plot: output_folder_option("--plot", "write PNG plots into DIR") = None,
+    plot: output_option("--plot", "write PNG plots into DIR", folder=True) = None,
     json_path: JsonOption = None,
     units: UnitsOption = Units.us,
 ) -> None:

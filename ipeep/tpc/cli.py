@@ -16,8 +16,7 @@ from ipeep.cliutil import (
     command,
     console,
     load_as,
-    output_file_option,
-    output_folder_option,
+    output_option,
 )
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
@@ -33,10 +32,10 @@ def run(
     train: Annotated[Path, typer.Argument(help="trainset file (YAML/JSON/TOML) or bundled trainset name")],
     route: Annotated[Path, typer.Argument(help="corridor file or bundled corridor name")],
     json_path: JsonOption = None,
-    csv_path: output_file_option("--csv", "write the trajectory (SI columns) to PATH") = None,
+    csv_path: output_option("--csv", "write the trajectory (SI columns) to PATH") = None,
     every: Annotated[str | None, typer.Option("--every", help="with --csv: rows every N s or N m, e.g. '1 s' or "
                                                               "'100 m' (default the integrator's nodes)")] = None,
-    plot_dir: output_folder_option("--plot", "write speed, power, capability and energy plots (PNG) into DIR")
+    plot_dir: output_option("--plot", "write speed, power, capability and energy plots (PNG) into DIR", folder=True)
     = None,
     step: Annotated[float, typer.Option("--step", help="nominal time step [s] at the speed limit")] = 2.0,
     units: UnitsOption = Units.us,
