@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -24,7 +25,13 @@ from ipeep.curves.carbody import (
     passenger_acceleration_speed,
 )
 from ipeep.curves.unbalance import UNBALANCES_M, unbalance_speed
-from ipeep.curves.vehicle import SeriesModel, curve_vehicle_from_model, load_vector_limit, stack_vehicles
+from ipeep.curves.vehicle import (
+    CurveVehicle,
+    SeriesModel,
+    curve_vehicle_from_model,
+    load_vector_limit,
+    stack_vehicles,
+)
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor, Curve
 from ipeep.model.trainset import Trainset
@@ -319,13 +326,12 @@ def _table(trainsets_or_vehicles: Trainset | Vehicle | Sequence[Trainset | Vehic
         permitted = unbalance_speed(radius[None, :], cant[None, :], permitted_u, gauge)
         with_susp = [i for i, m in enumerate(members) if m[0].has_suspension]
         if with_susp:
-            stacked = stack_vehicles([curve_vehicle_from_model(members[i][1], members[i][2], load_factor=load_factor)
-                                      for i in with_susp])
-            one_third[with_susp] = one_third_rule_speed(stacked, radius, cant, gauge, limit_m=limit_m,
-                                                        tol_m_per_s=tol_m_per_s, series=series)
+            vehicles = tuple(curve_vehicle_from_model(members[i][1], members[i][2], load_factor=load_factor)
+                             for i in with_susp)
+            geometry = (tuple(radius.tolist()), tuple(cant.tolist()), gauge, tol_m_per_s, series)
+            one_third[with_susp] = _vehicle_speeds("one-third rule", vehicles, *geometry, limit_m)
             if complete or include_passenger:
-                passenger[with_susp] = passenger_acceleration_speed(stacked, radius, cant, gauge, g_max=g_max,
-                                                                    tol_m_per_s=tol_m_per_s, series=series)
+                passenger[with_susp] = _vehicle_speeds("passenger acceleration", vehicles, *geometry, g_max)
     else:
         u_speeds, permitted = np.zeros((len(UNBALANCES_M), 0)), np.zeros((nv, 0))
     candidates = np.stack([
@@ -344,6 +350,34 @@ def _table(trainsets_or_vehicles: Trainset | Vehicle | Sequence[Trainset | Vehic
         passenger_speed_m_per_s=passenger, track_speed_m_per_s=track, limiting_speed_m_per_s=limiting,
         limiting_criterion=criterion,
     )
+
+
+VEHICLE_SPEEDS_KEPT = 64
+"""Sets of one-third-rule or passenger-acceleration speeds :func:`_vehicle_speeds` keeps (the most recent)."""
+
+
+@lru_cache(maxsize=VEHICLE_SPEEDS_KEPT)
+def _vehicle_speeds(criterion: str, vehicles: tuple[CurveVehicle, ...], radius_m: tuple[float, ...],
+                    superelevation_m: tuple[float, ...], gauge_m: float, tol_m_per_s: float, series: SeriesModel,
+                    limit: float) -> Array:
+    """The one-third-rule speeds (B-22) of the vehicles against the curves (``limit`` the load-vector limit [m]),
+    or their passenger-acceleration speeds (B-25) (``limit`` = ``g_max`` [g]), ``[vehicle, curve]`` [m/s].
+
+    Worked out once for each set of vehicle parameters and curve geometry (all values, so equal inputs give the
+    very same speeds): the permitted unbalance does not enter them, so the cases of a sweep over it, or over
+    anything but the vehicles' suspension and loaded mass, share them. The array is read-only.
+    """
+    stacked = stack_vehicles(list(vehicles))
+    radius, cant = np.array(radius_m), np.array(superelevation_m)
+    if criterion == "one-third rule":
+        speeds = one_third_rule_speed(stacked, radius, cant, gauge_m, limit_m=limit, tol_m_per_s=tol_m_per_s,
+                                      series=series)
+    else:
+        speeds = passenger_acceleration_speed(stacked, radius, cant, gauge_m, g_max=limit, tol_m_per_s=tol_m_per_s,
+                                              series=series)
+    speeds = np.asarray(speeds, dtype=float)
+    speeds.flags.writeable = False
+    return speeds
 
 
 def curve_restrictions(trainset: Trainset, corridor: Corridor, **options: Any) -> list[SpeedRestriction]:

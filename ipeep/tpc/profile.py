@@ -201,19 +201,63 @@ def build_grid(start_m: float, end_m: float, fixed: np.ndarray, restrictions: Se
     ``N`` nodes per half whatever the step, so their run time, and whether the brakes hold, do not depend on
     the step; elsewhere the grid is the uniform one.
     """
+    plain, refined = uniform_grids(start_m, end_m, fixed, restrictions, length_m, step_s, refine)
+    return stop_grid(plain, refined, stops, step_s, acceleration_m_per_s2, deceleration_m_per_s2)
+
+
+Grid = tuple[np.ndarray, np.ndarray]
+"""Nodes [m] and the speed cap [m/s] of each interval between them."""
+
+
+def uniform_grids(start_m: float, end_m: float, fixed: np.ndarray, restrictions: Sequence[SpeedRestriction],
+                  length_m: float, step_s: float, refine: Sequence[tuple[float, float, int]] = ()
+                  ) -> tuple[Grid, Grid]:
+    """The uniform part of :func:`build_grid`: the grid without and with the refinements (the same grid when
+    there are none); they depend on the route, the restrictions, the train length and the step only.
+
+    Parameters
+    ----------
+    start_m, end_m, fixed, restrictions, length_m, step_s, refine
+        As :func:`build_grid` takes them.
+
+    Returns
+    -------
+    plain, refined : tuple of numpy.ndarray
+        ``(nodes [m], caps [m/s])`` of each.
+    """
     bounds = [start_m, end_m, *fixed.tolist()]
     for r in restrictions:
         bounds += [r.start_m, r.end_m + length_m]
-    nodes, caps = _uniform(bounds, start_m, end_m, restrictions, length_m, step_s, ())
-    extra = _stop_nodes(nodes, caps, np.asarray(stops, dtype=float), step_s, acceleration_m_per_s2,
+    plain = _uniform(bounds, start_m, end_m, restrictions, length_m, step_s, ())
+    return plain, (_uniform(bounds, start_m, end_m, restrictions, length_m, step_s, refine) if refine else plain)
+
+
+def stop_grid(plain: Grid, refined: Grid, stops: Sequence[float], step_s: float, acceleration_m_per_s2: float,
+              deceleration_m_per_s2: float) -> Grid:
+    """The grid of :func:`build_grid` from its :func:`uniform_grids`: the refined grid with the nodes near the
+    stops added where the plain grid's first interval out of a stop is too long (the refined grid itself, the
+    same objects, where none is).
+
+    Parameters
+    ----------
+    plain, refined : tuple of numpy.ndarray
+        From :func:`uniform_grids`.
+    stops, step_s, acceleration_m_per_s2, deceleration_m_per_s2
+        As :func:`build_grid` takes them.
+
+    Returns
+    -------
+    nodes, caps : numpy.ndarray
+        As :func:`build_grid` returns them.
+    """
+    extra = _stop_nodes(*plain, np.asarray(stops, dtype=float), step_s, acceleration_m_per_s2,
                         deceleration_m_per_s2)
-    if refine:
-        nodes, caps = _uniform(bounds, start_m, end_m, restrictions, length_m, step_s, refine)
+    nodes, caps = refined
     if extra.size == 0:
         return nodes, caps
-    refined = np.union1d(nodes, extra)
-    interval = np.searchsorted(nodes, 0.5 * (refined[1:] + refined[:-1])) - 1
-    return refined, caps[interval]
+    merged = np.union1d(nodes, extra)
+    interval = np.searchsorted(nodes, 0.5 * (merged[1:] + merged[:-1])) - 1
+    return merged, caps[interval]
 
 
 def _uniform(bounds: list[float], start_m: float, end_m: float, restrictions: Sequence[SpeedRestriction],

@@ -44,11 +44,12 @@ from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
 from ipeep.tpc.ledger import CapabilityError, ledger, potential_energy_reduction, to_kwh
 from ipeep.tpc.profile import (
     breakpoints,
-    build_grid,
     check_restrictions,
     curvature_profile,
     elevation_profile,
     place,
+    stop_grid,
+    uniform_grids,
 )
 from ipeep.tpc.supply import assumptions, line_supply, voltage_factor
 from ipeep.units import G0_M_PER_S2, MILE_M, SHORT_TON_KG
@@ -391,20 +392,14 @@ class _Setup:
                  load_factor: float | None, step_s: float, control: dict[str, float],
                  refine: Sequence[tuple[float, float, int]] = ()):
         self.trainset, self.corridor = trainset, corridor
-        stops = [st for st in corridor.stations if st.stop]
-        if len(stops) < 2:
-            raise InputError("a run needs at least two stations with stop: true", field="stations")
-        for a, b in zip(stops[:-1], stops[1:], strict=True):
-            if b.position - a.position < MIN_STOP_SPACING_M:
-                raise InputError(f"stops {a.name!r} and {b.name!r} are {b.position - a.position:.3g} m apart; "
-                                 f"consecutive stops must be at least {MIN_STOP_SPACING_M * 1e3:g} mm apart",
-                                 field="stations")
-        self.start_m, self.end_m = stops[0].position, stops[-1].position
-        self.passed = [st for st in corridor.stations if self.start_m <= st.position <= self.end_m]
+        route = self.route = _route(corridor)
+        stops = route.stops
+        self.start_m, self.end_m = route.start_m, route.end_m
+        self.passed = route.passed
         _check_supply(trainset, corridor, self.start_m, self.end_m)
         merged = civil_restrictions(trainset, corridor) + list(restrictions)
-        self.station_places = [(st.name, st.position) for st in corridor.stations]
-        check_restrictions(merged, [(st.name, st.position) for st in stops], self.station_places)
+        self.station_places = route.station_places
+        check_restrictions(merged, route.stop_places, self.station_places)
         self.restrictions = merged
         top = max(r.speed_m_per_s for r in merged)
         self.voltage_factor = voltage_factor(trainset, corridor, self.start_m, self.end_m)
@@ -414,19 +409,15 @@ class _Setup:
             service_deceleration_m_per_s2=control.get("service_deceleration_m_per_s2"),
             voltage_factor=self.voltage_factor)
         length = self.cap.length_m
-        bp = breakpoints(corridor)
-        fixed = np.concatenate(([st.position for st in stops], bp, bp + length))
         start_accel = min(self.cap.max_acceleration_m_per_s2, float(self.cap.tractive[0]) / self.cap.effective_mass_kg)
-        self.nodes, self.caps = build_grid(self.start_m, self.end_m, fixed, merged, length, step_s,
-                                           [st.position for st in stops], refine, start_accel,
-                                           self.cap.service_deceleration_m_per_s2)
-        self.elevation = elevation_profile(corridor)
-        self.curvature = curvature_profile(corridor)
+        plain, refined = route.uniform_grids(merged, length, step_s, refine)
+        self.nodes, self.caps = stop_grid(plain, refined, route.stop_positions, step_s, start_accel,
+                                          self.cap.service_deceleration_m_per_s2)
         self.grade_n, self.curve_n = self.profile_forces(self.nodes)
         self.forces = self.grade_n + self.curve_n
-        mean_h = self.elevation.mean_over(np.array([self.start_m, self.end_m]), length)
+        mean_h = route.mean_elevation(length)
         self.pe_reduction_j = potential_energy_reduction(self.cap.mass_kg, float(mean_h[0]), float(mean_h[1]))
-        index = np.searchsorted(self.nodes, [st.position for st in stops])
+        index = np.searchsorted(self.nodes, route.stop_positions)
         self.stop_index = {int(i): st for i, st in zip(index, stops, strict=True)}
         node_caps = np.minimum(np.concatenate((self.caps[:1], self.caps)), np.concatenate((self.caps, self.caps[-1:])))
         node_caps[index] = 0.0
@@ -454,8 +445,9 @@ class _Setup:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
         cap = self.cap
         length = cap.length_m
-        grade_n = cap.mass_kg * G0_M_PER_S2 * (self.elevation(x) - self.elevation(x - length)) / length
-        curve_n = cap.curve_resistance_n_per_kg_rad * cap.mass_kg * self.curvature.mean_over(x, length)
+        rise, curvature = self.route.profile_at(x, length)
+        grade_n = cap.mass_kg * G0_M_PER_S2 * rise / length
+        curve_n = cap.curve_resistance_n_per_kg_rad * cap.mass_kg * curvature
         return grade_n, curve_n
 
     def run(self, coast_ratio: float, cruise_m_per_s: float) -> Run:
@@ -596,6 +588,111 @@ class _Setup:
             stations.append({"name": st.name, "position_m": st.position, "arrival_s": j_t, "departure_s": k_t,
                              "stop": st.stop})
         return traj, stations
+
+
+ROUTES_KEPT = 8
+"""Routes (:class:`_Route`, one per corridor object) kept for reuse, the most recently used."""
+_routes: OrderedDict[int, _Route] = OrderedDict()
+
+
+def _route(corridor: Corridor) -> _Route:
+    """The :class:`_Route` of this corridor object, from the last :data:`ROUTES_KEPT` or built (each holds its
+    corridor, so the identity it is keyed by cannot be reused by another object while it is kept)."""
+    with _setups_lock:
+        route = _routes.get(id(corridor))
+        if route is not None and route.corridor is corridor:
+            _routes.move_to_end(id(corridor))
+            return route
+    route = _Route(corridor)
+    with _setups_lock:
+        _routes[id(corridor)] = route
+        while len(_routes) > ROUTES_KEPT:
+            _routes.popitem(last=False)
+    return route
+
+
+class _Route:
+    """What a run needs of the corridor alone, worked out once for the runs of every train on it.
+
+    The stops, the track profiles (elevation and curvature, :mod:`ipeep.tpc.profile`) with their running
+    integrals, the profile breakpoints, and per train length: the mean elevation at the ends, the uniform grids
+    (:func:`~ipeep.tpc.profile.uniform_grids`, per set of restrictions, step and refinements) and the profile
+    geometry at their nodes (the rise of the elevation over the train and its mean curvature, which the train's
+    mass turns into forces, :meth:`_Setup.profile_forces`). A sweep's cases differ in the train but share the
+    route, and those that share the speed restrictions and the train length (e.g. a sweep over the mass) share
+    the grid and the geometry at its nodes. Everything is computed as a single run computes it, so reused values
+    are the very same numbers. The grids and geometries are bounded (:data:`GRIDS_KEPT`).
+    """
+
+    GRIDS_KEPT = 16
+
+    def __init__(self, corridor: Corridor):
+        self.corridor = corridor
+        stops = [st for st in corridor.stations if st.stop]
+        if len(stops) < 2:
+            raise InputError("a run needs at least two stations with stop: true", field="stations")
+        for a, b in zip(stops[:-1], stops[1:], strict=True):
+            if b.position - a.position < MIN_STOP_SPACING_M:
+                raise InputError(f"stops {a.name!r} and {b.name!r} are {b.position - a.position:.3g} m apart; "
+                                 f"consecutive stops must be at least {MIN_STOP_SPACING_M * 1e3:g} mm apart",
+                                 field="stations")
+        self.stops = stops
+        self.stop_positions = [st.position for st in stops]
+        self.stop_places = [(st.name, st.position) for st in stops]
+        self.start_m, self.end_m = stops[0].position, stops[-1].position
+        self.passed = [st for st in corridor.stations if self.start_m <= st.position <= self.end_m]
+        self.station_places = [(st.name, st.position) for st in corridor.stations]
+        self.breakpoints = breakpoints(corridor)
+        self.elevation = elevation_profile(corridor)
+        self.curvature = curvature_profile(corridor)
+        self._lock = threading.Lock()
+        self._grids: OrderedDict[tuple[Any, ...], tuple[Any, Any]] = OrderedDict()
+        self._geometry: OrderedDict[tuple[int, float], tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()
+        self._mean_elevation: OrderedDict[float, np.ndarray] = OrderedDict()
+
+    def _kept(self, held: OrderedDict[Any, Any], key: Any, build: Any) -> Any:
+        with self._lock:
+            found = held.get(key)
+            if found is not None:
+                held.move_to_end(key)
+                return found
+        found = build()
+        with self._lock:
+            held[key] = found
+            while len(held) > self.GRIDS_KEPT:
+                held.popitem(last=False)
+        return found
+
+    def uniform_grids(self, restrictions: Sequence[SpeedRestriction], length_m: float, step_s: float,
+                      refine: tuple[tuple[float, float, int], ...]) -> tuple[Any, Any]:
+        """:func:`~ipeep.tpc.profile.uniform_grids` of this route for these restrictions (all of them, civil and
+        train-dependent), train length [m], step [s] and refinements."""
+        key = (tuple((r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions), length_m, step_s, refine)
+
+        def build() -> tuple[Any, Any]:
+            bp = self.breakpoints
+            fixed = np.concatenate((self.stop_positions, bp, bp + length_m))
+            return uniform_grids(self.start_m, self.end_m, fixed, restrictions, length_m, step_s, refine)
+
+        return self._kept(self._grids, key, build)
+
+    def profile_at(self, x: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """The rise of the elevation over a train of ``length_m`` [m] with its head at ``x`` [m],
+        :math:`h(x) - h(x - L)` [m], and the mean curvature over it [rad]; kept for the grids' node arrays."""
+
+        def build() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return (x, self.elevation(x) - self.elevation(x - length_m), self.curvature.mean_over(x, length_m))
+
+        if not any(x is nodes for grids in list(self._grids.values()) for nodes, _ in grids):
+            return build()[1:]
+        # each entry holds its node array, so the id it is keyed by is not reused while it is kept
+        _, rise, curvature = self._kept(self._geometry, (id(x), length_m), build)
+        return rise, curvature
+
+    def mean_elevation(self, length_m: float) -> np.ndarray:
+        """Mean elevation [m] over a train of ``length_m`` [m] at the first and at the last stop."""
+        return self._kept(self._mean_elevation, length_m,
+                          lambda: self.elevation.mean_over(np.array([self.start_m, self.end_m]), length_m))
 
 
 def _check_supply(trainset: Trainset, corridor: Corridor, start: float, end: float) -> None:
