@@ -155,9 +155,6 @@ class SweepContext:
     outputs: tuple[str, ...]
     case_function: CaseFunction = simulate_case
     study_trainsets: dict[str, Trainset] = field(default_factory=dict)
-    runs: dict[str, Mapping[str, Any]] = field(default_factory=dict)
-    """Results of the case function computed already, keyed by :func:`run_key` (the runner puts the baseline's
-    here, so no chunk runs it again for its cost outputs); not part of the fingerprint, as they follow from it."""
 
     def fingerprint(self) -> str:
         """A hash of everything a finished case's record depends on besides its overrides."""
@@ -238,21 +235,16 @@ class CaseCache:
     and the results of the case function, keyed by :func:`run_key` (cases differing only in costs share a run).
 
     A worker keeps one cache for all the chunks of a sweep it runs (:func:`run_chunk`), bounded to the
-    :data:`MAX_CACHED` most recently used entries of each kind; the runs it starts from (the sweep's baseline,
-    :attr:`SweepContext.runs`) are always kept.
+    :data:`MAX_CACHED` most recently used entries of each kind; the baseline's run (the key of no overrides,
+    which every case's cost outputs compare with) is always kept.
     """
 
-    def __init__(self, runs: Mapping[str, Mapping[str, Any]] | None = None, limit: int = MAX_CACHED) -> None:
+    def __init__(self, limit: int = MAX_CACHED) -> None:
         self.limit = limit
-        self.fixed: dict[str, Mapping[str, Any]] = dict(runs or {})
+        self.baseline: dict[str, Mapping[str, Any]] = {}
         self.models: OrderedDict[str, BaseModel] = OrderedDict()
         self.computed: OrderedDict[str, Mapping[str, Any]] = OrderedDict()
         self.documents: OrderedDict[int, tuple[BaseModel, dict[str, Any]]] = OrderedDict()
-
-    @property
-    def runs(self) -> dict[str, Mapping[str, Any]]:
-        """Every run held: the fixed ones and those computed here, by :func:`run_key`."""
-        return {**self.fixed, **self.computed}
 
     def _keep(self, held: OrderedDict[Any, Any], key: Any, value: Any) -> Any:
         held[key] = value
@@ -286,13 +278,16 @@ class CaseCache:
     def run(self, fn: CaseFunction, inputs: CaseInputs, overrides: Mapping[str, Any]) -> Mapping[str, Any]:
         """``fn(inputs)`` for a case of these overrides, computed once per :func:`run_key` while cached."""
         key = run_key(fn, overrides)
-        if key in self.fixed:
-            return self.fixed[key]
+        if key in self.baseline:
+            return self.baseline[key]
         found = self.computed.get(key)
-        if found is None:
-            return self._keep(self.computed, key, fn(inputs))
-        self.computed.move_to_end(key)
-        return found
+        if found is not None:
+            self.computed.move_to_end(key)
+            return found
+        if key == run_key(fn, {}):
+            found = self.baseline[key] = fn(inputs)
+            return found
+        return self._keep(self.computed, key, fn(inputs))
 
 
 def _is_cost_path(path: str) -> bool:
@@ -357,7 +352,7 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
         A value the schema refuses, a path that leads nowhere, or a file that cannot be loaded; the
         problem's field is the override's dotted path.
     """
-    cache = cache or CaseCache(context.runs)
+    cache = cache or CaseCache()
     by_root: dict[str, dict[str, Any]] = {root: {} for root in _MODELS}
     for path, value in overrides.items():
         if path not in FILE_AXES:
@@ -515,7 +510,7 @@ def case_cost(context: SweepContext, inputs: CaseInputs, overrides: Mapping[str,
     ----------
     Report sec. 2.2 (figure 2-1: performance -> patronage -> fleet -> cost), sec. 2.4, sec. 2.8.
     """
-    cache = cache or CaseCache(context.runs)
+    cache = cache or CaseCache()
     trip = trip_from_run(dict(results), inputs.trainset)
     if inputs.trainset is context.trainset:
         baseline_trip: TripFigures = trip
@@ -543,7 +538,7 @@ def run_case(context: SweepContext, case: Case, cache: CaseCache | None = None) 
     """One case's journal record: its id, index, overrides and either its outputs or its error."""
     start = time.perf_counter()
     record: dict[str, Any] = {"id": case.id, "index": case.index, "overrides": case.overrides}
-    cache = cache or CaseCache(context.runs)
+    cache = cache or CaseCache()
     try:
         inputs = case_inputs(context, case.overrides, cache)
         results = cache.run(context.case_function, inputs, case.overrides)
@@ -573,7 +568,7 @@ def chunk_cache(context: SweepContext) -> CaseCache:
     held = _local.__dict__
     shared = held.get("shared")
     if shared is None or shared[0]() is not context:
-        shared = held["shared"] = (weakref.ref(context, lambda _: held.pop("shared", None)), CaseCache(context.runs))
+        shared = held["shared"] = (weakref.ref(context, lambda _: held.pop("shared", None)), CaseCache())
     return shared[1]
 
 
@@ -581,18 +576,4 @@ def run_chunk(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
     """The records of several cases, run one after the other in this process (the unit of parallel work)."""
     cache = chunk_cache(context)
     return [run_case(context, case, cache) for case in cases]
-
-
-RUNS_KEY = "runs"
-"""Key of the case function's results on a record of :func:`run_baseline` (taken off before it is journaled)."""
-
-
-def run_baseline(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
-    """:func:`run_chunk` of the baseline case alone, its record also carrying the case function's results of the
-    chunk by :func:`run_key` (under :data:`RUNS_KEY`), for the runner to hand to every later chunk
-    (:attr:`SweepContext.runs`)."""
-    cache = CaseCache(context.runs)
-    records = [run_case(context, case, cache) for case in cases]
-    records[-1][RUNS_KEY] = cache.runs
-    return records
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,15 +10,7 @@ from typing import Any
 
 from ipeep.errors import InputError, Problem
 from ipeep.io.loader import dump
-from ipeep.sweep.cases import (
-    RUNS_KEY,
-    CaseFunction,
-    SweepContext,
-    build_context,
-    case_inputs,
-    run_baseline,
-    run_chunk,
-)
+from ipeep.sweep.cases import CaseFunction, SweepContext, build_context, case_inputs, run_chunk
 from ipeep.sweep.executors import Executor, InProcessExecutor, PoolExecutor, chunked, default_chunk_size
 from ipeep.sweep.plan import FILE_AXES, Case, SweepPlan, expand, load_plan, si_value
 from ipeep.sweep.store import Journal, check_output, journal_path, write_table
@@ -142,6 +133,14 @@ def _progress(total: int, label: str, enabled: bool) -> Iterator[Callable[[int],
         yield lambda n: bar.advance(task, n)
 
 
+def _check_baseline(record: dict[str, Any], plan_file: Path) -> None:
+    """Refuse a sweep whose baseline case fails (every case would)."""
+    if record.get("error_kind") == "input":
+        raise InputError(f"the baseline case fails: {record['error']}", file=str(plan_file))
+    if record.get("error"):
+        raise RuntimeError(f"the baseline case fails: {record['error']}")
+
+
 def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor | None = None,
               case_function: CaseFunction | None = None, chunk_size: int | None = None, restart: bool = False,
               retry_failed: bool = False, progress: bool = False) -> SweepResult:
@@ -192,22 +191,27 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
             left = len(todo) - (1 if todo and todo[0].baseline else 0)
             executor = InProcessExecutor() if left <= TINY_PLAN else PoolExecutor()
         try:
-            if todo and todo[0].baseline:  # the base runs first: if the model refuses it, every case would fail
-                # on the executor (a pool worker has the compiled kernels this process may not have loaded)
-                [[record]] = list(executor.map_unordered(run_baseline, context, [[todo.pop(0)]]))
-                runs = record.pop(RUNS_KEY)
-                if record.get("error_kind") == "input":
-                    raise InputError(f"the baseline case fails: {record['error']}", file=str(plan_file))
-                if record.get("error"):
-                    raise RuntimeError(f"the baseline case fails: {record['error']}")
-                journal.append([record])
-                context = dataclasses.replace(context, runs=runs)  # every chunk's cost outputs reuse it
-            size = chunk_size or default_chunk_size(len(todo), executor.workers)
+            # The baseline case goes first, alone, and its record is journaled before any other: if the model
+            # refuses it, every case would fail. The other chunks start at once beside it (no worker waits for
+            # it); each worker runs the baseline once, for its cases' cost outputs, and keeps it.
+            base = todo[0] if todo and todo[0].baseline else None
+            rest = todo[1:] if base else todo
+            size = chunk_size or default_chunk_size(len(rest), executor.workers)
+            chunks = ([[base]] if base else []) + chunked(rest, size)
+            early: list[list[dict[str, Any]]] = []
             with _progress(len(cases), f"sweep {plan.name}", progress and interactive()) as advance:
-                advance(len(cases) - len(todo))
-                for records in executor.map_unordered(run_chunk, context, chunked(todo, size)):
-                    journal.append(records)
-                    advance(len(records))
+                advance(skipped)
+                for records in executor.map_unordered(run_chunk, context, chunks):
+                    if base is not None and records[0]["id"] != base.id:
+                        early.append(records)
+                        continue
+                    if base is not None:
+                        _check_baseline(records[0], plan_file)
+                        base = None
+                    for held in [records, *early]:
+                        journal.append(held)
+                        advance(len(held))
+                    early.clear()
         finally:
             if own:
                 executor.close()

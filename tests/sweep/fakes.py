@@ -54,3 +54,19 @@ def worker_state(context: object, chunk: list) -> list[dict]:
 def pid_run(inputs: CaseInputs) -> dict:
     """:func:`fake_run` with the id of the process that ran it among the results (output ``process.pid``)."""
     return {**fake_run(inputs), "process": {"pid": os.getpid()}}
+
+
+def late_baseline_run(inputs: CaseInputs) -> dict:
+    """:func:`pid_run` with its start and end (``process.started``, ``process.ended``, epoch seconds). Every case
+    but the base train's (no ``max_acceleration`` of its own) creates the file the corridor is named after as it
+    starts; the base train's waits for that file (at most 10 s) before it ends."""
+    started = time.time()
+    marker = inputs.corridor.name
+    if inputs.trainset.operation.max_acceleration is None:
+        while not os.path.exists(marker) and time.time() < started + 10.0:
+            time.sleep(0.01)
+    else:
+        open(marker, "a").close()
+    out = pid_run(inputs)
+    out["process"].update(started=started, ended=time.time())
+    return out

@@ -13,7 +13,8 @@ from ipeep.sweep.cases import CaseCache, build_context, case_inputs, curve_speed
 from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call_shipped
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
-from tests.sweep.fakes import pid_run, worker_state
+from tests.conftest import CORRIDOR
+from tests.sweep.fakes import late_baseline_run, pid_run, worker_state
 
 
 def echo(context: object, chunk: list) -> list:
@@ -39,20 +40,22 @@ def test_pool_workers_start_with_units_kernels_and_modules_loaded():
     assert kernels["compiled"] or kernels["mode"] == "off" or kernels["error"]
 
 
-def test_case_cache_is_bounded_and_keeps_the_baseline_runs():
-    cache = CaseCache({"base": {"x": 1}}, limit=2)
+def test_case_cache_is_bounded_and_keeps_the_baseline_run():
+    cache = CaseCache(limit=2)
     calls = []
 
     def fn(inputs):
         calls.append(inputs)
         return {"x": inputs}
 
+    cache.run(fn, 0, {})  # the baseline: no overrides
     for overrides in ({"a": 1}, {"a": 2}, {"a": 3}, {"a": 2}):
         cache.run(fn, overrides["a"], overrides)
-    assert calls == [1, 2, 3]  # {"a": 2} was still held
+    assert calls == [0, 1, 2, 3]  # {"a": 2} was still held
     cache.run(fn, 1, {"a": 1})
-    assert calls == [1, 2, 3, 1]  # {"a": 1}, least recently used, had gone
-    assert len(cache.computed) == 2 and cache.runs["base"] == {"x": 1}
+    assert calls == [0, 1, 2, 3, 1]  # {"a": 1}, least recently used, had gone
+    assert cache.run(fn, 0, {}) == {"x": 0} and calls[-1] == 1  # the baseline's run is never dropped
+    assert len(cache.computed) == 2
     for i in range(3):
         cache.keep_model(f"m{i}", object())
     assert list(cache.models) == ["m1", "m2"] and cache.model("m0") is None
@@ -110,3 +113,25 @@ def test_on_a_pool_the_parent_runs_no_case(write_plan, base_dir):
     pids = [r[result.columns.index("process.pid")] for r in result.rows]
     assert result.computed == 3 and result.failed == 0 and result.rows[0][1] is True
     assert os.getpid() not in pids and None not in pids
+
+
+def test_the_other_chunks_run_beside_the_baseline_and_are_journaled_after_it(write_plan, base_dir):
+    """No worker waits for the baseline case: the other chunks start beside it, and its record, checked first
+    (a failing baseline stops the sweep), is still the journal's first."""
+    import json
+
+    (base_dir / "marked.yaml").write_text(yaml.safe_dump({**CORRIDOR, "name": str(base_dir / "started")}))
+    plan = write_plan([{"path": "trainset.operation.max_acceleration", "values": ["0.5 mph/s", "1 mph/s"]}],
+                      outputs=["summary.run_time_s", "process.started", "process.ended"])
+    doc = yaml.safe_load(plan.read_text())
+    doc["base"]["corridor"] = "marked.yaml"
+    plan.write_text(yaml.safe_dump(doc))
+    with PoolExecutor(2) as pool:
+        result = run_sweep(plan, base_dir / "r.csv", executor=pool, case_function=late_baseline_run, chunk_size=1)
+    assert result.computed == 3 and result.failed == 0 and result.rows[0][1] is True
+    started, ended = (result.columns.index(f"process.{k}") for k in ("started", "ended"))
+    baseline_end = result.rows[0][ended]
+    assert min(r[started] for r in result.rows[1:]) < baseline_end  # a case started while the baseline ran
+    assert baseline_end < result.rows[0][started] + 10.0
+    records = [json.loads(line) for line in result.journal.read_text().splitlines()[1:]]
+    assert [r["id"] for r in records][0] == result.rows[0][0]
