@@ -154,6 +154,26 @@ def measure_unit(m: Measure, t: TrainReview) -> str:
     return next((unit for start, unit in MEASURE_UNITS if m.measure.startswith(start)), "")
 
 
+NOT_COMPARABLE = "not comparable with the baseline's"
+"""What a cell says when its figure and the baseline's are in different units (:func:`comparable`)."""
+
+
+def comparable(m: Measure, candidate: TrainReview, baseline: TrainReview) -> bool:
+    """Whether a comparative measure can judge ``candidate`` against ``baseline``: both figures in one unit.
+
+    Energy per seat-mile is in watt-hours for an electric train and in gallons for a fuel-burning one, as the
+    report states it (sec. 2.3); the two are not compared (the report gives no common basis).
+
+    Parameters
+    ----------
+    m : Measure
+        A row of :func:`measures`.
+    candidate, baseline : TrainReview
+        The two trainsets.
+    """
+    return measure_unit(m, candidate) == measure_unit(m, baseline)
+
+
 def numeric_row(m: Measure, review: Review) -> MatrixRow:
     base = review.baseline
     base_value = m.value(base)
@@ -166,6 +186,9 @@ def numeric_row(m: Measure, review: Review) -> MatrixRow:
             cells.append(MatrixCell(text, verdicts.judge(value, None, m.rule).verdict, *number))
         elif t is base:
             cells.append(MatrixCell(text, "baseline" if value is not None else verdicts.UNKNOWN, *number))
+        elif value is not None and base_value is not None and not comparable(m, t, base):
+            cells.append(MatrixCell(f"{text} ({NOT_COMPARABLE} {measure_unit(m, base)})", verdicts.UNKNOWN,
+                                    *number))
         else:
             cells.append(MatrixCell(text, verdicts.judge(value, base_value, m.rule).verdict, *number))
     return MatrixRow(m.issue, m.measure, tuple(cells), m.rule.describe())
@@ -181,13 +204,16 @@ def findings(review: Review, matrix: tuple[MatrixRow, ...]) -> tuple[str, ...]:
         better = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "better"]
         worse = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "worse"]
         failed = [f"{r.measure} ({r.cells[k].text})" for r in matrix if r.cells[k].verdict == "fail"]
-        missing = sum(r.cells[k].verdict == "unknown" for r in matrix)
+        unknown = [r.cells[k] for r in matrix if r.cells[k].verdict == "unknown"]
+        apart = sum(NOT_COMPARABLE in c.text for c in unknown)
+        missing = len(unknown) - apart
         parts = [f"better than {review.baseline.name} on {'; '.join(better)}" if better else
                  f"better than {review.baseline.name} on no measure",
                  f"worse on {'; '.join(worse)}" if worse else "worse on none"]
         if failed:
             parts[1] += f"; fails {'; '.join(failed)}"
-        tail = f" ({missing} measures unknown for want of data)" if missing else ""
+        reasons = ((missing, "unknown for want of data"), (apart, "not comparable with the baseline (other units)"))
+        tail = "".join(f" ({n} measures {why})" for n, why in reasons if n)
         unsafe = [c["curve_name"] for c in get(t.results, "curving.curves") or [] if c["verdict"] != "safe"]
         caveat = (f" It exceeds a sec. 2.5 curving limit in {len(unsafe)} curve(s) ({', '.join(unsafe)}) at the "
                   "speeds its curve-speed rule lets it run, so its schedule time there is not a safe one."

@@ -53,6 +53,22 @@ def measure_key(label: str) -> str:
     return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
 
 
+def output_key(label: str, unit: str) -> str:
+    """The key of a measure's figure in a draw's outputs (and a column of the draws' frame): the measure key
+    with its unit, ``("Run time (stops included)", "s")`` -> ``"run_time_stops_included_s"``,
+    ``"US gal/seat-mi"`` -> ``..._us_gal_per_seat_mi``; no suffix for a figure without a unit (``"-"``).
+
+    Parameters
+    ----------
+    label : str
+        The measure's name in the matrix.
+    unit : str
+        The unit of its figure for one trainset (:func:`ipeep.review.measures.measure_unit`).
+    """
+    suffix = measure_key(unit.replace("/", " per "))
+    return measure_key(label) + (f"_{suffix}" if suffix else "")
+
+
 def economic(item: Any) -> bool:
     """True for an input that only the economic steps read: the study's economic parameters, the corridor's
     service data (trains per day, patronage, fare) and a vehicle's cost block. No physical model reads them.
@@ -134,7 +150,7 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
     """
     from ipeep.io.loader import parse
     from ipeep.model import Corridor, Study, Trainset
-    from ipeep.review.measures import measures
+    from ipeep.review.measures import measure_unit, measures
     from ipeep.review.process import (
         ReviewContext,
         TrainReview,
@@ -198,7 +214,8 @@ def evaluate_draw(context: DrawContext, index: int, values: tuple[float, ...], m
                 memo[(name, physical)] = (_copy_review(train, frozenset(written)), own)
             if k == 0:
                 ctx.baseline = train
-            outputs[name] = {measure_key(m.measure): _finite(m.value(train)) for m in measures()}
+            outputs[name] = {output_key(m.measure, measure_unit(m, train)): _finite(m.value(train))
+                             for m in measures()}
     except InputError as exc:
         return {"id": f"draw-{index}", "index": index, "error": str(exc),
                 "cpu_s": time.process_time() - started}
@@ -235,7 +252,7 @@ class UncertaintyRun:
     trains : tuple of str
         Baseline first.
     records : tuple of dict
-        One journal record per draw, in draw order: ``outputs`` (train -> measure key -> value) or ``error``.
+        One journal record per draw, in draw order: ``outputs`` (train -> :func:`output_key` -> value) or ``error``.
     executor : str
     journal : Path or None
     resumed : int

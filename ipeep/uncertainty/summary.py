@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ipeep.uncertainty.draws import UncertaintyRun, measure_key
+from ipeep.uncertainty.draws import UncertaintyRun, measure_key, output_key
 
 LEVEL = 0.90
 """Probability a verdict must reach to be called; below it the cell reads "uncertain"."""
@@ -81,7 +81,8 @@ class UncertaintySummary:
 
 
 def draw_rows(run: UncertaintyRun) -> list[dict[str, Any]]:
-    """Long-form rows, one per draw and train: ``draw``, ``train`` and each measure (None: no data).
+    """Long-form rows, one per draw and train: ``draw``, ``train`` and each measure's figure under its
+    unit-suffixed key (:func:`ipeep.uncertainty.draws.output_key`; None: no data).
 
     Parameters
     ----------
@@ -138,28 +139,32 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
     run : UncertaintyRun
         The draws (:func:`ipeep.uncertainty.draws.run_uncertainty`).
     review : Review
-        The deterministic review (:func:`ipeep.review.process.review_study`), for the nominal values.
+        The deterministic review (:func:`ipeep.review.process.review_study`) of the same study, for the nominal
+        values and each trainset's units.
     level : float
         Probability a verdict must reach to be called.
     """
-    from ipeep.review.measures import measures
+    from ipeep.review.measures import measure_unit, measures
 
     trains = {t.name: t for t in review.trains}
     cells: dict[tuple[str, str], CellSummary] = {}
     base_name = run.trains[0]
+    outputs = {}
     for m in measures():
         key = measure_key(m.measure)
-        base = _values(run, base_name, key)
+        outputs[key] = {name: output_key(m.measure, measure_unit(m, trains[name])) for name in run.trains}
+        base = _values(run, base_name, outputs[key][base_name])
         alone = per_train(m)
         for name in run.trains:
-            values = _values(run, name, key)
-            det = m.value(trains[name]) if name in trains else None
+            values = _values(run, name, outputs[key][name])
+            det = m.value(trains[name])
             ok = ~np.isnan(values)
             stats = _stats(values[ok])
             if name == base_name and not alone:
                 cells[(name, key)] = CellSummary(name, key, det, *stats, int(ok.sum()))
                 continue
-            pair = ok if alone else ok & ~np.isnan(base)
+            # figures in different units (watt-hours against gallons) are not paired
+            pair = ok if alone else ok & ~np.isnan(base) & (outputs[key][name] == outputs[key][base_name])
             words = [judge_measure(m, float(c), None if alone else float(b))
                      for c, b in zip(values[pair], base[pair] if not alone else values[pair], strict=True)]
             shares = {w: words.count(w) / len(words) for w in dict.fromkeys(words)}
@@ -169,7 +174,8 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
     drivers = {}
     for name in run.trains[1:]:
         for key, _ in SENSITIVITY_TARGETS:
-            drivers[(name, key)] = sensitivity(run, name, key)
+            own, base_key = outputs[key][name], outputs[key][base_name]
+            drivers[(name, key)] = sensitivity(run, name, own) if own == base_key else ()
     failed = tuple(r for r in run.records if r.get("error"))
     return UncertaintySummary(run, cells, drivers, failed)
 
@@ -194,7 +200,8 @@ def sensitivity(run: UncertaintyRun, candidate: str, key: str) -> tuple[Driver, 
     candidate : str
         The candidate's name.
     key : str
-        The measure key (:func:`ipeep.uncertainty.draws.measure_key`).
+        The measure's key in the draws' outputs (:func:`ipeep.uncertainty.draws.output_key`), the same for
+        the candidate and the baseline.
 
     References
     ----------

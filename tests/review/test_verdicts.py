@@ -214,3 +214,22 @@ def test_qualitative_ride_item_agrees_with_the_computed_ride_rows():
         assert item["grade"] == words[matrix.cells[k].verdict]
         assert item["candidate"] == pytest.approx(t.results["ride"]["summary"]["vertical"]["seat_weighted"])
     assert [words[c.verdict] for c in matrix.cells[1:]] == ["worse", "comparable", "comparable"]
+
+
+def test_energy_of_an_electric_and_a_fuel_burning_train_is_not_compared():
+    from ipeep.review.build import summary_matrix
+    from ipeep.review.measures import NOT_COMPARABLE, findings
+    from ipeep.review.record import Review
+
+    nec, la = review_of("studies/nec.yaml")[1], review_of("studies/la-san-diego.yaml")[1]
+    mixed = Review(nec.loaded, [nec.baseline, la.baseline])  # Metroliner (Wh) against the F40PH (gallons)
+    matrix = summary_matrix(mixed, "us")
+    energy = next(r for r in matrix if r.measure.startswith("Energy per seat-mile"))
+    base, cand = energy.cells
+    assert (base.unit, cand.unit) == ("Wh/seat-mi", "US gal/seat-mi")
+    assert cand.verdict == "unknown"
+    assert cand.text.endswith(f"({NOT_COMPARABLE} Wh/seat-mi)")
+    assert "not comparable with the baseline (other units)" in findings(mixed, matrix)[0]
+    # a like pair is still judged: NEC's candidates are electric like its baseline
+    nec_energy = next(r for r in review_of("studies/nec.yaml")[2].matrix if r.measure.startswith("Energy per"))
+    assert all(c.verdict in ("better", "similar", "worse") for c in nec_energy.cells[1:])

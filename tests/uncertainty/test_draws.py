@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 
 from ipeep.review.build import build_document, measures
+from ipeep.review.measures import measure_unit
 from ipeep.review.process import review_study
 from ipeep.sweep.executors import InProcessExecutor, PoolExecutor
-from ipeep.uncertainty.draws import measure_key, run_uncertainty
+from ipeep.uncertainty.draws import output_key, run_uncertainty
 from ipeep.uncertainty.summary import summarize
 
 COST = "patronage, fleet and cost"
@@ -28,7 +29,7 @@ def test_every_uncertainty_zero_gives_the_deterministic_review_exactly(nec_copy)
     for record in run.records:
         for t in review.trains:
             for m in measures():
-                assert record["outputs"][t.name][measure_key(m.measure)] == m.value(t)
+                assert record["outputs"][t.name][output_key(m.measure, measure_unit(m, t))] == m.value(t)
     for cell in summary.cells.values():
         assert cell.median == cell.deterministic
     plain = build_document(review)
@@ -49,7 +50,7 @@ def test_npv_linear_in_one_uniform_input_gives_the_analytic_mean_and_interval(ne
     loaded = nec_copy(study={("economics", "operation_support_per_year"): f"± {half:.0f} USD"})
     review = review_study(loaded, until=COST)
     run = run_uncertainty(loaded, 1000, seed=11, until=COST)
-    key = measure_key("Life-cycle cost, net present value")
+    key = "life_cycle_cost_net_present_value_usd"
     econ = loaded.study.economics
     slope = _pa(econ.discount_rate, econ.horizon_years)
     width = 2 * half * slope
@@ -67,7 +68,7 @@ def test_npv_linear_in_one_uniform_input_gives_the_analytic_mean_and_interval(ne
 def test_a_paired_comparison_narrows_the_difference_interval(nec_copy):
     loaded = nec_copy(study={("economics", "electricity_price"): "±40 %"})
     review = review_study(loaded, until=COST)
-    key = measure_key("Life-cycle cost, net present value")
+    key = "life_cycle_cost_net_present_value"  # the measure key of the cells (the draws carry ..._usd)
     widths = {}
     for paired in (True, False):
         run = run_uncertainty(loaded, 200, seed=2, until=COST, paired=paired)
@@ -101,7 +102,7 @@ def test_same_seed_same_draws_in_process_on_the_pool_and_on_a_local_cluster(mass
         with executor:
             runs.append(run_uncertainty(masses, 6, seed=7, until=PERFORMANCE, executor=executor))
     assert _outputs(runs[0]) == _outputs(runs[1]) == _outputs(runs[2])
-    times = {r["outputs"]["TGV-PSE"]["run_time_stops_included"] for r in runs[0].records}
+    times = {r["outputs"]["TGV-PSE"]["run_time_stops_included_s"] for r in runs[0].records}
     assert len(times) == 6  # the draws differ from each other
     other = run_uncertainty(masses, 6, seed=8, until=PERFORMANCE)
     assert _outputs(other) != _outputs(runs[0])
@@ -183,7 +184,7 @@ def test_reused_physical_steps_give_the_draw_a_full_review_gives(nec_copy):
     assert len(memo) == 2  # one review per train, its physical results reused by the later draws
     for i, record in enumerate(reused):  # each equals the whole deterministic review of its drawn files
         review = review_study(_drawn_study(loaded, context, i))
-        assert record["outputs"] == {t.name: {measure_key(m.measure): m.value(t) for m in measures()}
+        assert record["outputs"] == {t.name: {output_key(m.measure, measure_unit(m, t)): m.value(t) for m in measures()}
                                      for t in review.trains}
-    npv = [r["outputs"]["TGV-PSE"]["life_cycle_cost_net_present_value"] for r in reused]
+    npv = [r["outputs"]["TGV-PSE"]["life_cycle_cost_net_present_value_usd"] for r in reused]
     assert len(set(npv)) == 3

@@ -62,7 +62,10 @@ def test_json_carries_every_draw_for_pandas(reviewed):
     frame = pd.DataFrame(u["draws"])
     assert len(frame) == 4 * 2 and set(frame["train"]) == {"Metroliner (upgraded, 6 cars)", "TGV-PSE"}
     assert frame.groupby("train")["draw"].nunique().tolist() == [4, 4]
-    assert "life_cycle_cost_net_present_value" in frame
+    # SI figures under unit-suffixed columns (sec. 2.3: energy in Wh per seat-mile for electric trains)
+    assert {"run_time_stops_included_s", "life_cycle_cost_net_present_value_usd",
+            "energy_per_seat_mile_electricity_or_fuel_wh_per_seat_mi",
+            "curving_highest_utilisation_of_a_sec_2_5_limit"} <= set(frame)
     assert len(u["input_draws"]) == 4 and len(u["input_draws"][0]) == len(u["columns"]) == 3
     assert {i["field"] for i in u["inputs"] if not i["default"]} >= {"propulsion.rated_power",
                                                                      "economics.electricity_price"}
