@@ -80,6 +80,9 @@ def main() -> None:
 
     load_before = os.getloadavg()
     loaded = load_study(input_path("nec", "studies"))
+    from ipeep.tpc import jit
+
+    jit.preload()  # the step profile runs the compiled kernels, as a pool worker has them (its fork server's)
     steps, machinery = step_profile(loaded)
     per_draw = sum(v for k, v in steps.items() if k not in UNREPORTED_STEPS) + machinery
     print(f"one draw in-process: {per_draw * 1000:.0f} ms CPU ({len(loaded.trainsets)} trainsets; the steps no "

@@ -165,19 +165,19 @@ def check_range(value: float, kind: str, text: Any = None, field: str = "") -> f
     at the mass limit.
     """
     spec = KINDS[kind]
-    shown = repr(text) if text is not None else f"{value:g} {spec.si_unit}".strip()
     low = 0.0 if kind == "temperature" else -spec.limit
+    if low <= value <= spec.limit and not 0.0 < abs(value) < spec.tiny:  # NaN fails the first test
+        return value
+    shown = repr(text) if text is not None else f"{value:g} {spec.si_unit}".strip()
     if not math.isfinite(value):
         raise InputError(f"{shown} is not a finite quantity", field=field)
     if not low <= value <= spec.limit:
         bound = "0 K" if value < low and kind == "temperature" else display(spec.limit, kind, "si", 0)
         raise InputError(f"{shown} is outside the physical range of a {kind.replace('_', ' ')} "
                          f"({'at least' if value < low else 'at most'} {bound})", field=field)
-    if 0.0 < abs(value) < spec.tiny:
-        raise InputError(f"{shown} is too small to mean anything for a {kind.replace('_', ' ')} (below "
-                         f"{spec.tiny:g} {spec.si_unit or '(as a fraction)'}); write 0 or a meaningful value",
-                         field=field)
-    return value
+    raise InputError(f"{shown} is too small to mean anything for a {kind.replace('_', ' ')} (below "
+                     f"{spec.tiny:g} {spec.si_unit or '(as a fraction)'}); write 0 or a meaningful value",
+                     field=field)
 
 
 _ANGLE_UNITS = {"radian", "degree", "arcminute", "arcsecond", "milliradian"}

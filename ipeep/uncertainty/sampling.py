@@ -211,7 +211,9 @@ def drawn_documents(inputs: StudyInputs, design: Design, values: tuple[float, ..
         -> dict[str, dict[str, Any]]:
     """The documents one train sees in one draw: copies of the nominal ones with the drawn values written in.
 
-    Only documents with a drawn value are returned (the others are the nominal objects).
+    Only documents with a drawn value are returned (the others are the nominal objects). Only the blocks on the
+    way to a drawn value are copied (the rest is shared with the nominal document, which is never written);
+    a value in a block shared through YAML aliases is written at each of its paths (the input's aliases).
 
     Parameters
     ----------
@@ -225,6 +227,7 @@ def drawn_documents(inputs: StudyInputs, design: Design, values: tuple[float, ..
     from ipeep.units import format_si
 
     changed: dict[str, dict[str, Any]] = {}
+    copies: set[int] = set()  # ids of this draw's own blocks (alive in ``changed``), safe to write into
     for column, value in zip(design.columns, values, strict=True):
         if train not in column.trains:
             continue
@@ -233,10 +236,18 @@ def drawn_documents(inputs: StudyInputs, design: Design, values: tuple[float, ..
             continue
         doc = changed.get(item.document)
         if doc is None:
-            doc = changed[item.document] = copy.deepcopy(inputs.documents[item.document])
-        target = doc
-        for part in item.path[:-1]:  # a default on a field the file leaves out creates its block
-            target = target.setdefault(part, {}) if isinstance(part, str) else target[part]
+            doc = changed[item.document] = dict(inputs.documents[item.document])
+            copies.add(id(doc))
         plain = item.kind in ("ratio", "efficiency", "number")
-        target[item.path[-1]] = value if plain else format_si(value, item.kind)
+        text = value if plain else format_si(value, item.kind)
+        for path in (item.path, *item.aliases):
+            target = doc
+            for part in path[:-1]:  # a default on a field the file leaves out creates its block
+                block = target.get(part) if isinstance(part, str) else target[part]
+                if block is None or id(block) not in copies:
+                    block = {} if block is None else copy.copy(block)
+                    target[part] = block
+                    copies.add(id(block))
+                target = block
+            target[path[-1]] = text
     return changed

@@ -133,7 +133,14 @@ def test_an_entry_shared_through_a_yaml_alias_is_one_input():
     # one draw of the entry sets it at every path
     inputs = StudyInputs(tuple(merged), (), {"TGV-PSE": document})
     design = Design((Column(shared, ("TGV-PSE",)),), np.array([[0.9]]), np.array([[1.1 * shared.nominal]]), 0, True)
+    before = document["vehicle_types"][trailers[0]]["suspension"]["secondary"]["vertical_damping"]
     drawn = drawn_documents(inputs, design, (1.1 * shared.nominal,), "TGV-PSE")["TGV-PSE"]["vehicle_types"]
     values = {drawn[t]["suspension"]["secondary"]["vertical_damping"] for t in trailers}
     assert len(values) == 1 and drawn["power_car"]["suspension"]["secondary"]["vertical_damping"] == (
         document["vehicle_types"]["power_car"]["suspension"]["secondary"]["vertical_damping"])
+    # only the blocks on the way are copied; the nominal document is never written
+    nominal = document["vehicle_types"]
+    assert drawn["power_car"] is nominal["power_car"]
+    assert drawn[trailers[0]]["suspension"] is not nominal[trailers[0]]["suspension"]
+    assert drawn[trailers[0]]["suspension"]["primary"] is nominal[trailers[0]]["suspension"]["primary"]
+    assert nominal[trailers[0]]["suspension"]["secondary"]["vertical_damping"] == before
