@@ -263,18 +263,38 @@ def finite_data(obj: Any, where: str = "") -> Any:
     NonFiniteError
         A number is NaN or infinite; the message names its path in the output.
     """
-    if isinstance(obj, Mapping):
-        return {str(k): finite_data(v, f"{where}.{k}" if where else str(k)) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [finite_data(v, f"{where}.{i}" if where else str(i)) for i, v in enumerate(obj)]
-    if hasattr(obj, "tolist"):
-        return finite_data(obj.tolist(), where)
-    if hasattr(obj, "item") and callable(obj.item):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        raise NonFiniteError(f"the result {where or 'value'} is {obj!r}, not a finite number: the inputs describe "
-                             "a case the models cannot compute", field=where)
-    return obj
+    return _finite(obj, (where,) if where else ())
+
+
+def _finite(obj: Any, at: tuple) -> Any:
+    # ``at`` is the path as nested pairs (parent, key), joined with dots only for a message
+    kind = type(obj)
+    if kind is float:
+        if math.isfinite(obj):
+            return obj
+    elif kind is str or kind is int or kind is bool or obj is None:
+        return obj
+    elif isinstance(obj, Mapping):
+        return {str(k): _finite(v, (at, k)) for k, v in obj.items()}
+    elif isinstance(obj, list | tuple):
+        return [_finite(v, (at, i)) for i, v in enumerate(obj)]
+    elif hasattr(obj, "tolist"):
+        return _finite(obj.tolist(), at)
+    elif hasattr(obj, "item") and callable(obj.item):
+        return _finite(obj.item(), at)
+    elif not isinstance(obj, float) or math.isfinite(obj):
+        return obj
+    where = _dotted(at)
+    raise NonFiniteError(f"the result {where or 'value'} is {obj!r}, not a finite number: the inputs describe "
+                         "a case the models cannot compute", field=where)
+
+
+def _dotted(at: tuple) -> str:
+    keys = []
+    while len(at) == 2:
+        at, key = at
+        keys.append(str(key))
+    return ".".join([*at, *reversed(keys)])
 
 
 def json_bytes(data: Any, file: str = "") -> bytes:

@@ -129,13 +129,26 @@ def noise_level(draws: int) -> float:
 
 
 def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure | None:
+    """The ranked sensitivity chart of one candidate, drawn once at margins measured from its labels (a tight
+    layout or bounding box would lay the figure out two or three times)."""
+    import io
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure as MplFigure
+    from matplotlib.font_manager import FontProperties
 
     panels = [(label, summary.drivers.get((candidate, key)) or ()) for key, label in SENSITIVITY_TARGETS]
     panels = [(label, drivers[:TOP_INPUTS]) for label, drivers in panels if drivers]
     if not panels:
         return None
-    fig = MplFigure(figsize=(10, 2.2 + 2.6 * len(panels)))
+    width_in, panel_in, head_in, foot_in, dpi = 10.0, 2.6, 0.35, 0.75, 110
+    height_in = head_in + foot_in + panel_in * len(panels)
+    fig = MplFigure(figsize=(width_in, height_in), dpi=dpi)
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    label_px = max(renderer.get_text_width_height_descent(d.input, FontProperties(size=7), ismath=False)[0]
+                   for _, drivers in panels for d in drivers)
+    fig.subplots_adjust(left=min(0.75, (label_px + 12.0 * dpi / 72.0) / (width_in * dpi)), right=0.98,
+                        top=1.0 - head_in / height_in, bottom=foot_in / height_in, hspace=0.35)
     axes = fig.subplots(len(panels), 1, squeeze=False)[:, 0]
     base = summary.run.trains[0]
     noise = noise_level(len(summary.run.records))
@@ -149,11 +162,12 @@ def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure 
         ax.set_xlim(-1, 1)
         ax.set_title(f"{label}: {candidate} minus {base}", fontsize=9)
         ax.grid(axis="x", alpha=0.3)
-    axes[-1].set_xlabel(f"Spearman rank correlation with the difference (red: raises it; grey: within ±{noise:.2f}, "
-                        "indistinguishable from chance at this number of draws)")
-    fig.tight_layout()
-    return Figure.from_matplotlib(f"uncertainty_tornado_{index}", f"{candidate}: the inputs that drive its "
-                                  "differences from the baseline (ranked sensitivity over the draws)", fig)
+    fig.text(0.5, 0.15 / height_in, f"Spearman rank correlation with the difference (red: raises it; grey: within "
+             f"±{noise:.2f}, indistinguishable from chance at this number of draws)", ha="center", fontsize=8)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    return Figure(f"uncertainty_tornado_{index}", f"{candidate}: the inputs that drive its differences from the "
+                  "baseline (ranked sensitivity over the draws)", buf.getvalue())
 
 
 def section_uncertainty(review: Any, summary: UncertaintySummary, units: str,

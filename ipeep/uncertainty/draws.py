@@ -252,7 +252,8 @@ class UncertaintyRun:
     trains : tuple of str
         Baseline first.
     records : tuple of dict
-        One journal record per draw, in draw order: ``outputs`` (train -> :func:`output_key` -> value) or ``error``.
+        One journal record per draw, in draw order: ``outputs`` (train -> :func:`output_key` -> value) or
+        ``error``.
     executor : str
     journal : Path or None
     resumed : int
@@ -267,6 +268,11 @@ class UncertaintyRun:
     journal: Path | None
     resumed: int
     until: str | None = None
+
+
+RECORD_FORMAT = 2
+"""Version of a draw's record (2: unit-suffixed output keys); part of the fingerprint, so that a journal of
+another format is never resumed."""
 
 
 def run_fingerprint(inputs: StudyInputs, trains: tuple[str, ...], n: int, seed: int, paired: bool,
@@ -285,7 +291,7 @@ def run_fingerprint(inputs: StudyInputs, trains: tuple[str, ...], n: int, seed: 
     """
     import ipeep
 
-    payload = [inputs.fingerprint(), list(trains), n, seed, paired, until, ipeep.__version__]
+    payload = [inputs.fingerprint(), list(trains), n, seed, paired, until, ipeep.__version__, RECORD_FORMAT]
     return hashlib.sha256(json.dumps(payload).encode()).hexdigest()
 
 
