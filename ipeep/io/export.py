@@ -1,8 +1,9 @@
 """Exporters of results for spreadsheets: a run's trajectory as CSV at the integrator's nodes or at a constant
-step, and Excel workbooks (openpyxl) of a review and of a sweep, one sheet per section.
+step, and Excel workbooks (XlsxWriter) of a review and of a sweep, one sheet per section.
 
 Every file is written atomically (:mod:`ipeep.io.output`); every number written is finite (a missing
-figure is an empty cell).
+figure is an empty cell). A review's workbook is written from the report's display tables without pandas, so
+``ipeep review`` never imports it (issue 17).
 """
 
 from __future__ import annotations
@@ -10,15 +11,18 @@ from __future__ import annotations
 import io
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
+import numpy as np
 
 from ipeep.errors import InputError
 from ipeep.io.output import write_bytes_atomic, write_text_atomic
 from ipeep.units import parse_quantity
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 SHEET_NAME_MAX = 31
 """Excel's limit on a sheet name's length."""
@@ -93,14 +97,51 @@ def _sheet_name(title: str, used: set[str]) -> str:
     return name
 
 
-def write_workbook(sheets: Mapping[str, pd.DataFrame | list[pd.DataFrame]], path: str | Path, *,
-                   titles: Mapping[str, list[str]] | None = None) -> Path:
+Grid = tuple[Sequence[Any], Sequence[Sequence[Any]]]
+"""A table as its header and its rows of cells (text, numbers, booleans; None for an empty cell)."""
+
+
+def _frame_grid(df: Any) -> Grid:
+    """The header and rows of a DataFrame as pandas' ``to_excel`` lays them out: the index (named levels) as the
+    first columns unless it is a plain range."""
+    import pandas as pd
+
+    body = df.astype(object).where(df.notna(), None).to_numpy().tolist()
+    if isinstance(df.index, pd.RangeIndex):
+        return list(df.columns), body
+    index = [list(i) if isinstance(i, tuple) else [i] for i in df.index]
+    return list(df.index.names) + list(df.columns), [i + r for i, r in zip(index, body, strict=True)]
+
+
+def _write_cell(ws: Any, row: int, col: int, value: Any) -> str:
+    """Write one cell (nothing for None, NaN or infinity); return its text for the column width."""
+    if value is None:
+        return ""
+    if isinstance(value, str):
+        if value:
+            ws.write_string(row, col, value)
+        return value
+    if isinstance(value, (bool, np.bool_)):
+        ws.write_boolean(row, col, bool(value))
+        return str(bool(value))
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        if not math.isfinite(value):
+            return ""
+        ws.write_number(row, col, value)
+        return str(value.item() if isinstance(value, np.generic) else value)
+    text = str(value)
+    ws.write_string(row, col, text)
+    return text
+
+
+def write_workbook(sheets: Mapping[str, Any], path: str | Path, *, titles: Mapping[str, list[str]] | None = None
+                   ) -> Path:
     """Write :func:`workbook_bytes` to ``path`` atomically.
 
     Parameters
     ----------
-    sheets : mapping of str -> DataFrame or list of DataFrame
-        Sheet name -> its table(s).
+    sheets : mapping of str -> table or list of tables
+        Sheet name -> its table(s): pandas DataFrames or (header, rows) pairs.
     path : str or Path
         The .xlsx file.
     titles : mapping of str -> list of str, optional
@@ -109,53 +150,64 @@ def write_workbook(sheets: Mapping[str, pd.DataFrame | list[pd.DataFrame]], path
     return write_bytes_atomic(path, workbook_bytes(sheets, titles=titles))
 
 
-def workbook_bytes(sheets: Mapping[str, pd.DataFrame | list[pd.DataFrame]], *,
-                   titles: Mapping[str, list[str]] | None = None) -> bytes:
-    """An Excel workbook (openpyxl), one sheet per entry; a sheet of several tables stacks them with their titles.
+def workbook_bytes(sheets: Mapping[str, Any], *, titles: Mapping[str, list[str]] | None = None) -> bytes:
+    """An Excel workbook (XlsxWriter), one sheet per entry; a sheet of several tables stacks them with their
+    titles, two empty rows apart.
 
     Parameters
     ----------
-    sheets : mapping of str -> DataFrame or list of DataFrame
-        Sheet name -> its table(s) (infinite values written as empty cells, as NaN is).
+    sheets : mapping of str -> table or list of tables
+        Sheet name -> its table(s): pandas DataFrames (their index written as the first columns unless it is a
+        plain range) or (header, rows) pairs (:data:`Grid`). NaN and infinite values are written as empty cells.
     titles : mapping of str -> list of str, optional
         A title line above each table of a sheet.
     """
+    import xlsxwriter
+
     buf = io.BytesIO()
     used: set[str] = set()
-    with pd.ExcelWriter(buf, engine="openpyxl") as writer:
-        for name, tables in sheets.items():
-            tables = tables if isinstance(tables, list) else [tables]
-            heads = (titles or {}).get(name, [])
-            sheet = _sheet_name(name, used)
-            row = 0
-            for k, df in enumerate(tables):
-                if k < len(heads):
-                    pd.DataFrame([[heads[k]]]).to_excel(writer, sheet_name=sheet, startrow=row, index=False,
-                                                        header=False)
-                    row += 1
-                clean = df.replace([math.inf, -math.inf], math.nan)
-                clean.to_excel(writer, sheet_name=sheet, startrow=row, index=not isinstance(df.index, pd.RangeIndex))
-                row += len(df) + 3
-            ws = writer.sheets[sheet]
-            for col in ws.columns:
-                width = max((len(str(c.value)) for c in col if c.value is not None), default=8)
-                ws.column_dimensions[col[0].column_letter].width = min(max(width + 2, 8), 60)
+    book = xlsxwriter.Workbook(buf, {"in_memory": True})
+    for name, tables in sheets.items():
+        tables = tables if isinstance(tables, list) else [tables]
+        heads = (titles or {}).get(name, [])
+        ws = book.add_worksheet(_sheet_name(name, used))
+        widths: dict[int, int] = {}
+
+        def cell(r: int, c: int, value: Any) -> None:
+            widths[c] = max(widths.get(c, 0), len(_write_cell(ws, r, c, value)))  # noqa: B023
+
+        row = 0
+        for k, table in enumerate(tables):
+            if k < len(heads):
+                cell(row, 0, heads[k])
+                row += 1
+            header, body = table if isinstance(table, tuple) else _frame_grid(table)
+            for c, value in enumerate(header):
+                cell(row, c, value)
+            for r, values in enumerate(body, start=row + 1):
+                for c, value in enumerate(values):
+                    cell(r, c, value)
+            row += len(body) + 3
+        for c, width in widths.items():
+            ws.set_column(c, c, min(max(width + 2, 8), 60))
+    book.close()
     return buf.getvalue()
 
 
-def _table_frame(table: Any) -> pd.DataFrame:
+def _table_grid(table: Any) -> Grid:
     header = list(table.header)
     seen: dict[str, int] = {}
     for i, h in enumerate(header):  # a blank or repeated header would collide in the sheet
         key = h or f"column {i + 1}"
         seen[key] = seen.get(key, 0) + 1
         header[i] = key if seen[key] == 1 else f"{key} ({seen[key]})"
-    return pd.DataFrame([list(r) for r in table.rows], columns=header)
+    return header, table.rows
 
 
-def review_sheets(doc: Any) -> tuple[dict[str, list[pd.DataFrame]], dict[str, list[str]]]:
-    """The sheets of a review workbook: the summary matrix (text, verdict, value and unit), one sheet per
-    section of the report with its tables, then the assumptions and the provenance of the inputs.
+def review_sheets(doc: Any) -> tuple[dict[str, list[Grid]], dict[str, list[str]]]:
+    """The sheets of a review workbook: the summary matrix in long form (:meth:`ipeep.report.document.
+    ReportDocument.matrix_records`: text, verdict, value and unit per cell), one sheet per section of the report
+    with its tables, then the assumptions and the provenance of the inputs.
 
     Parameters
     ----------
@@ -165,18 +217,21 @@ def review_sheets(doc: Any) -> tuple[dict[str, list[pd.DataFrame]], dict[str, li
     Returns
     -------
     tuple of dict
-        Sheet name -> tables, and sheet name -> the tables' titles.
+        Sheet name -> tables (header and rows, :data:`Grid`), and sheet name -> the tables' titles.
     """
-    sheets: dict[str, list[pd.DataFrame]] = {"Summary": [doc.matrix_frame()]}
+    from ipeep.report.document import MATRIX_COLUMNS
+
+    records = [[r[c] for c in MATRIX_COLUMNS] for r in doc.matrix_records()]
+    sheets: dict[str, list[Grid]] = {"Summary": [(MATRIX_COLUMNS, records)]}
     titles: dict[str, list[str]] = {"Summary": [doc.title]}
     for section in doc.sections:
         if not section.tables:
             continue
         name = section.id.replace("_", " ").capitalize()
-        sheets[name] = [_table_frame(t) for t in section.tables]
+        sheets[name] = [_table_grid(t) for t in section.tables]
         titles[name] = [t.title for t in section.tables]
-    sheets["Assumptions"] = [pd.DataFrame({"assumption": list(doc.assumptions)})]
-    sheets["Provenance"] = [_table_frame(t) for t in doc.provenance]
+    sheets["Assumptions"] = [(("assumption",), [[a] for a in doc.assumptions])]
+    sheets["Provenance"] = [_table_grid(t) for t in doc.provenance]
     titles["Provenance"] = [t.title for t in doc.provenance]
     return sheets, titles
 

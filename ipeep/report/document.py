@@ -81,6 +81,10 @@ class MatrixRow:
     """The verdict rule of the row with its tolerance, printed beside the measure."""
 
 
+MATRIX_COLUMNS = ("issue", "measure", "trainset", "text", "verdict", "value", "unit")
+"""The fields of the summary matrix in long form: one record per measure and trainset."""
+
+
 @dataclass(frozen=True)
 class ReportDocument:
     title: str
@@ -96,6 +100,13 @@ class ReportDocument:
     @property
     def figures(self) -> list[Figure]:
         return [f for s in self.sections for f in s.figures]
+
+    def matrix_records(self) -> list[dict[str, Any]]:
+        """The summary matrix in long form, one record of :data:`MATRIX_COLUMNS` per measure and trainset
+        (``value`` None for a measure that is not a number), as :meth:`matrix_frame` tabulates it."""
+        return [{"issue": row.issue, "measure": row.measure, "trainset": train, "text": cell.text,
+                 "verdict": cell.verdict, "value": None if cell.value is None else float(cell.value),
+                 "unit": cell.unit} for row in self.matrix for train, cell in zip(self.columns, row.cells, strict=True)]
 
     def matrix_frame(self) -> Any:
         """The summary matrix as a long pandas DataFrame (:func:`ipeep.frames.matrix_frame`)."""
