@@ -1,28 +1,92 @@
-"""Render a report's figures in worker processes while the main process runs the models and writes the
-tables (issue 17: drawing the figures is most of a report's time, and matplotlib is slow to import).
+"""Render a report's figures in worker processes while the main process loads the study, runs the models and
+writes the tables (issue 17: drawing the figures is most of a report's time, and matplotlib is slow to import).
 
-:class:`FigurePool` starts its workers at once, forked where the platform allows it, and each imports the
-module of the drawing functions while the main process loads the study and runs the models; the main process
-never imports matplotlib. A figure is a job: the name of a function of that module that returns PNG bytes,
-and its (picklable) arguments; :meth:`FigurePool.render` returns its :class:`concurrent.futures.Future`,
-which a :class:`~ipeep.report.document.Figure` holds until the report is written.
+:class:`FigurePool` starts one process at once (forked where the platform allows it) that imports the module
+of the drawing functions, and so matplotlib, a single time, then starts the workers from itself: they share
+that import, and the main process never imports matplotlib. A figure is a job: the name of a function of that
+module that returns PNG bytes, and its (picklable) arguments; :meth:`FigurePool.render` returns its
+:class:`concurrent.futures.Future`, which a :class:`~ipeep.report.document.Figure` holds until the report is
+written. The first process only watches its workers: a worker that dies fails the figures still waited for,
+so nothing waits for ever.
 """
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
-from concurrent.futures import Future, ProcessPoolExecutor
+import pickle
+import queue
+import signal
+import threading
+from concurrent.futures import Future
 from importlib import import_module
+from multiprocessing.connection import wait
 from typing import Any
 
 WORKERS = 2
 """Worker processes of a pool: the machines ipeep targets have two cores or more, and a report has a handful
 of figures."""
+POLL_S = 0.25
+"""How often [s] the main process checks that the pool is alive while it waits for a figure."""
+STOP_S = 10.0
+"""How long [s] closing the pool waits for its processes to end before stopping them."""
 
 
-def _draw(module: str, name: str, args: tuple[Any, ...]) -> bytes:
-    """Run in a worker: the figure drawn by function ``name`` of ``module``, as PNG bytes."""
-    return getattr(import_module(module), name)(*args)
+def _picklable(exc: BaseException) -> BaseException:
+    """The exception itself if it can be sent to the main process, else a RuntimeError with its text."""
+    try:
+        pickle.dumps(exc)
+    except Exception:
+        return RuntimeError(f"{type(exc).__name__}: {exc}")
+    return exc
+
+
+def _serve(module: str, jobs: Any, results: Any) -> None:
+    """A worker: draw the jobs of ``jobs`` (key, function name, arguments) until a None, each PNG or error to
+    ``results`` under its key."""
+    mod = import_module(module)
+    try:
+        while (job := jobs.get()) is not None:
+            key, name, args = job
+            try:
+                results.put((key, None, getattr(mod, name)(*args)))
+            except Exception as exc:  # raised in the main process, from the figure's future
+                results.put((key, _picklable(exc), None))
+    except (KeyboardInterrupt, EOFError, OSError):  # interrupted, or the main process is gone
+        return
+
+
+def _start(module: str, workers: int, jobs: Any, results: Any, context: Any) -> None:
+    """The pool's first process: import ``module`` once, start the workers from here (sharing the import), and
+    report a worker that ends abnormally (the main process then fails the figures it waits for)."""
+    try:
+        import_module(module)
+    except Exception as exc:
+        results.put((None, _picklable(exc), None))
+        return
+    except KeyboardInterrupt:
+        return
+    procs = [context.Process(target=_serve, args=(module, jobs, results)) for _ in range(workers)]
+    for proc in procs:
+        proc.start()
+
+    def stop(*_: object) -> None:  # the pool is closed on an error: the workers stop at once, with this process
+        for proc in procs:
+            proc.terminate()
+        raise SystemExit(0)
+
+    signal.signal(signal.SIGTERM, stop)  # only here: the workers, forked before, keep the default
+    running = {proc.sentinel: proc for proc in procs}
+    while running:
+        try:
+            ended = wait(list(running))
+        except KeyboardInterrupt:
+            continue
+        for sentinel in ended:
+            proc = running.pop(sentinel)
+            proc.join()
+            if proc.exitcode != 0:
+                results.put((None, RuntimeError(f"a figure worker stopped (exit code {proc.exitcode})"), None))
 
 
 class FigurePool:
@@ -31,7 +95,7 @@ class FigurePool:
     Parameters
     ----------
     module : str
-        The module of the drawing functions (which imports matplotlib); each worker imports it on starting.
+        The module of the drawing functions (which imports matplotlib), imported once for all workers.
     workers : int
         Number of worker processes.
 
@@ -46,18 +110,96 @@ class FigurePool:
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("fork" if "fork" in methods else None)
         self.module = module
-        self._executor = ProcessPoolExecutor(workers, mp_context=context, initializer=import_module,
-                                             initargs=(module,))
-        self._executor.submit(int)  # a first (empty) job starts the workers now, to import while the models run
+        self.workers = workers
+        self._jobs = context.Queue()
+        self._results = context.Queue()
+        self._futures: dict[int, Future[bytes]] = {}
+        self._keys = itertools.count()
+        self._lock = threading.Lock()
+        self._closed = threading.Event()
+        self._cancelled = threading.Event()
+        self._first = context.Process(target=_start, args=(module, workers, self._jobs, self._results, context),
+                                      name="ipeep-figures")
+        self._first.start()  # now: it imports matplotlib while the main process goes on
+        self._receiver: threading.Thread | None = None
 
     def render(self, name: str, *args: Any) -> Future[bytes]:
         """Queue one figure: function ``name`` of the pool's module called with ``args`` in a worker, its PNG
         bytes in the returned future."""
-        return self._executor.submit(_draw, self.module, name, args)
+        future: Future[bytes] = Future()
+        with self._lock:
+            key = next(self._keys)
+            self._futures[key] = future
+            if self._receiver is None:  # a thread of the main process, started after the pool's fork
+                self._receiver = threading.Thread(target=self._receive, name="ipeep-figures-results", daemon=True)
+                self._receiver.start()
+        self._jobs.put((key, name, args))
+        return future
+
+    def _fail_all(self, exc: BaseException) -> None:
+        with self._lock:
+            pending, self._futures = self._futures, {}
+        for future in pending.values():
+            if not future.done():
+                future.set_exception(exc)
+
+    def _receive(self) -> None:
+        """Hand each PNG (or error) to its future; fail those waited for if the pool dies. Ends once the pool is
+        closed and every result sent is handed over."""
+        while not self._cancelled.is_set():
+            try:
+                key, exc, png = self._results.get(timeout=POLL_S)
+            except queue.Empty:
+                if self._closed.is_set():
+                    return
+                if not self._first.is_alive() and self._futures:
+                    self._fail_all(RuntimeError(f"the figure workers stopped (exit code {self._first.exitcode})"))
+                continue
+            except (EOFError, OSError):
+                return
+            if key is None:
+                if exc is None:  # closing: every result sent before is handed over
+                    return
+                self._fail_all(exc)
+                continue
+            with self._lock:
+                future = self._futures.pop(key, None)
+            if future is None or future.done():
+                continue
+            if exc is not None:
+                future.set_exception(exc)
+            else:
+                future.set_result(png)
 
     def close(self, *, cancel: bool = False) -> None:
-        """Stop the workers once the figures under way are drawn; ``cancel`` drops those not yet started."""
-        self._executor.shutdown(wait=True, cancel_futures=cancel)
+        """Stop the workers once the figures queued are drawn; ``cancel`` drops those not yet drawn and stops
+        the pool at once."""
+        if cancel:
+            self._cancelled.set()
+            with self._lock:
+                pending, self._futures = self._futures, {}
+            for future in pending.values():
+                future.cancel()
+        for _ in range(self.workers):
+            self._jobs.put(None)
+        self._first.join(0 if cancel else STOP_S)
+        stopped = self._first.is_alive()
+        if stopped:  # a process stopped while sending may hold a queue's lock: the queues are abandoned
+            self._cancelled.set()
+            self._first.terminate()
+            self._first.join()
+        self._closed.set()
+        if self._receiver is not None:
+            if not stopped:
+                self._results.put((None, None, None))
+            self._receiver.join()
+        self._fail_all(RuntimeError("the figure pool is closed"))
+        for q in (self._jobs, self._results):
+            if stopped:
+                q.cancel_join_thread()
+            q.close()
+            if not stopped:
+                q.join_thread()
 
     def __enter__(self) -> FigurePool:
         return self

@@ -45,28 +45,29 @@ def review(
     from ipeep.review.build import FIGURES_MODULE, build_document
     from ipeep.review.process import review_study, step_count
 
-    study_path = input_path(study if study is not None else "nec", "studies")
-    loaded = load_study(study_path)
-    out_dir = out if out is not None else Path(f"ipeep-review-{study_path.stem}")
-    check_output_folder(out_dir, force=force, names=REPORT_FILES)
-    # the figures' workers start (and import matplotlib) while the models run; they are forked before the
-    # progress bar starts its thread
-    with FigurePool(FIGURES_MODULE) as pool, \
-            Progress(TextColumn("{task.description:<55}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                     TimeElapsedColumn(), disable=not interactive(), transient=True) as bar:
-        task = bar.add_task("reviewing", total=step_count(loaded, candidate))
-        result = review_study(loaded, candidates=candidate,
-                              progress=lambda label: bar.update(task, advance=1, description=label))
-        summary = None
-        if uncertainty is not None:
-            from ipeep.uncertainty import review_uncertainty
+    # the figures' workers start now (before the progress bar's thread): they import matplotlib while this
+    # process loads the study and runs the models
+    with FigurePool(FIGURES_MODULE) as pool:
+        study_path = input_path(study if study is not None else "nec", "studies")
+        loaded = load_study(study_path)
+        out_dir = out if out is not None else Path(f"ipeep-review-{study_path.stem}")
+        check_output_folder(out_dir, force=force, names=REPORT_FILES)
+        with Progress(TextColumn("{task.description:<55}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                      TimeElapsedColumn(), disable=not interactive(), transient=True) as bar:
+            task = bar.add_task("reviewing", total=step_count(loaded, candidate))
+            result = review_study(loaded, candidates=candidate,
+                                  progress=lambda label: bar.update(task, advance=1, description=label))
+            summary = None
+            if uncertainty is not None:
+                from ipeep.uncertainty import review_uncertainty
 
-            draws = bar.add_task(f"{uncertainty} draws under uncertainty", total=uncertainty)
-            summary = review_uncertainty(result, uncertainty, seed=seed, scheduler=scheduler, report_dir=out_dir,
-                                         candidates=candidate, progress=lambda k: bar.update(draws, advance=k))
-        bar.update(task, description="writing the report")
-        document = build_document(result, units.value, summary, figures=pool)
-        folder = write_report(document, out_dir, force=force)
+                draws = bar.add_task(f"{uncertainty} draws under uncertainty", total=uncertainty)
+                summary = review_uncertainty(result, uncertainty, seed=seed, scheduler=scheduler,
+                                             report_dir=out_dir, candidates=candidate,
+                                             progress=lambda k: bar.update(draws, advance=k))
+            bar.update(task, description="writing the report")
+            document = build_document(result, units.value, summary, figures=pool)
+            folder = write_report(document, out_dir, force=force)
     if json_path is not None:
         write_json_atomic(json_path, document.data)
     console.print(f"review of {loaded.study.name!r}: {len(result.trains)} trainsets -> {folder / 'report.html'}",
