@@ -3,7 +3,8 @@
 Targets: issue 17 (target 6), ``ipeep review`` of the bundled NEC study <= 2.5 s end to end from the CLI;
 issue 8, every bundled review well under 60 s. Prints, for the NEC study from the CLI in a fresh process, the
 best wall and CPU time of ``--repeat`` runs against the 2.5 s target (CPU: user + system of the command and
-of its figure workers, :mod:`ipeep.report.pool`), then for every bundled study the in-process split into
+of its figure processes, :mod:`ipeep.report.pool`, also shown apart: the main process's own CPU is the
+critical path on two cores, the figure processes run beside it), then for every bundled study the in-process split into
 load, models and report (median CPU time; figures drawn in the process, no pool), each with the machine's
 load average: on a shared machine compare the CPU time with the target, and the wall time only when idle.
 
@@ -32,18 +33,30 @@ from ipeep.review.build import build_document
 from ipeep.review.process import review_study
 
 TARGET_CLI_S = 2.5
+SPLIT = """
+import atexit, resource, sys
+def split():
+    own, figures = (resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
+    sys.stderr.write(f"ipeep-cpu {own.ru_utime + own.ru_stime} {figures.ru_utime + figures.ru_stime}\\n")
+atexit.register(split)
+sys.argv[0] = "ipeep"
+from ipeep.cli import main
+main()
+"""
+"""``python -m ipeep`` that also writes, on leaving, its own CPU time and its figure processes' to stderr."""
 
 
-def time_cli(out: Path, env: dict[str, str]) -> tuple[float, float]:
+def time_cli(out: Path, env: dict[str, str]) -> tuple[float, float, float, float]:
     """Wall and CPU time [s] of ``ipeep review -o out`` (bundled NEC study) in a fresh interpreter, its figure
-    workers' CPU time included."""
+    processes' CPU time included; then the CPU time of the main process and of the figure processes apart."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "ipeep", "review", "-o", str(out)], check=True, stdout=subprocess.DEVNULL,
-                   env=env)
+    done = subprocess.run([sys.executable, "-c", SPLIT, "review", "-o", str(out)], check=True,
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    own, figures = (float(x) for x in done.stderr.rsplit("ipeep-cpu ", 1)[1].split())
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime), own, figures
 
 
 def time_study(path: Path, out: Path) -> dict[str, float]:
@@ -69,9 +82,11 @@ def main() -> None:
         time_cli(Path(tmp) / "warm-up", env)
         load_before = os.getloadavg()[0]
         cli = [time_cli(Path(tmp) / f"cli{k}", env) for k in range(args.repeat)]
-        wall, cpu = min(w for w, _ in cli), min(c for _, c in cli)
+        wall = min(run[0] for run in cli)
+        _, cpu, own, figures = min(cli, key=lambda run: run[1])  # the split of the run of least CPU
         print(f"ipeep review (bundled NEC study, CLI, fresh process), best of {args.repeat}: {wall:.2f} s wall, "
-              f"{cpu:.2f} s CPU; target <= {TARGET_CLI_S:g} s: CPU {cpu / TARGET_CLI_S:.2f} x target "
+              f"{cpu:.2f} s CPU (main process {own:.2f}, figure processes {figures:.2f}); target <= "
+              f"{TARGET_CLI_S:g} s: wall {wall / TARGET_CLI_S:.2f} x, CPU {cpu / TARGET_CLI_S:.2f} x target "
               f"(load average {load_before:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
         for rel, path in studies.items():
             runs = [time_study(path, Path(tmp) / path.stem) for _ in range(args.repeat)]

@@ -56,7 +56,7 @@ def _serve(module: str, jobs: Any, results: Any) -> None:
         return
 
 
-def _start(module: str, workers: int, jobs: Any, results: Any, context: Any) -> None:
+def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> None:
     """The pool's first process: import ``module`` once, start the workers from here (sharing the import), and
     report a worker that ends abnormally (the main process then fails the figures it waits for)."""
     try:
@@ -66,6 +66,7 @@ def _start(module: str, workers: int, jobs: Any, results: Any, context: Any) -> 
         return
     except KeyboardInterrupt:
         return
+    context = multiprocessing.get_context(method)
     procs = [context.Process(target=_serve, args=(module, jobs, results)) for _ in range(workers)]
     for proc in procs:
         proc.start()
@@ -118,8 +119,8 @@ class FigurePool:
         self._lock = threading.Lock()
         self._closed = threading.Event()
         self._cancelled = threading.Event()
-        self._first = context.Process(target=_start, args=(module, workers, self._jobs, self._results, context),
-                                      name="ipeep-figures")
+        self._first = context.Process(target=_start, name="ipeep-figures",
+                                      args=(module, workers, self._jobs, self._results, context.get_start_method()))
         self._first.start()  # now: it imports matplotlib while the main process goes on
         self._receiver: threading.Thread | None = None
 
