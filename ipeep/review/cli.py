@@ -37,7 +37,7 @@ def review(
     """Review candidate trainsets against the corridor's baseline on every criterion of table 2-1."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from ipeep.io.output import check_output_folder, write_json_atomic
+    from ipeep.io.output import check_output_folder, write_bytes_atomic
     from ipeep.io.study import load_study
     from ipeep.report import write_report
     from ipeep.report.pool import FigurePool
@@ -68,8 +68,8 @@ def review(
             bar.update(task, description="writing the report")
             document = build_document(result, units.value, summary, figures=pool)
             folder = write_report(document, out_dir, force=force)
-    if json_path is not None:
-        write_json_atomic(json_path, document.data)
+    if json_path is not None:  # the report's own JSON, serialised once
+        write_bytes_atomic(json_path, (folder / "report.json").read_bytes())
     console.print(f"review of {loaded.study.name!r}: {len(result.trains)} trainsets -> {folder / 'report.html'}",
                   highlight=False)
     from rich.table import Table

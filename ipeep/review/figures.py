@@ -3,8 +3,9 @@
 Every function here is a picklable job for :class:`ipeep.report.pool.FigurePool`, which runs them in worker
 processes beside the models and the report's tables; :func:`ipeep.review.build.build_document` calls them in
 the main process when given no pool. They draw cheaply (issue 17): the matplotlib object interface on an
-Agg canvas with fixed margins instead of a tight bounding box (which lays the figure out twice); the energy
-flow alone keeps a tight box, for its tick labels carry the trainsets' names, of any length.
+Agg canvas with fixed margins instead of a tight bounding box (which draws the figure twice); the energy
+flow, whose tick labels carry the trainsets' names of any length, is sized around its axes from the measured
+extents of its labels and legend (:func:`fit_around_axes`), and drawn once.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import io
 from collections.abc import Sequence
 
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
@@ -22,22 +24,44 @@ from ipeep.tpc.run import Run
 
 DPI = 110
 """Resolution of every figure of the report [dots per inch]."""
+PAD_IN = 0.1
+"""Margin [in] around the content of a figure sized to it (as matplotlib's ``pad_inches`` for a tight box)."""
 
 
-def png(fig: Figure, *, tight: bool = False) -> bytes:
-    """The figure as PNG bytes from the Agg canvas, at its own size and margins unless ``tight``.
+def png(fig: Figure) -> bytes:
+    """The figure as PNG bytes from the Agg canvas, at its own size and margins.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
         The figure.
-    tight : bool
-        Crop to the drawn content (a second layout pass): for a figure whose text widths are not known ahead.
     """
     FigureCanvasAgg(fig)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, **({"bbox_inches": "tight"} if tight else {}))
+    fig.savefig(buf, format="png", dpi=DPI)
     return buf.getvalue()
+
+
+def fit_around_axes(fig: Figure, ax: Axes) -> None:
+    """Resize ``fig`` around its axes (kept at their size) so that what is drawn outside them (tick labels,
+    axis labels, title, a legend beside them) fits with :data:`PAD_IN` to spare: the figure a tight bounding
+    box would crop, from the text extents the Agg renderer measures, without drawing the figure first.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        A figure at :data:`DPI` with the one axes ``ax``, drawn on.
+    ax : matplotlib.axes.Axes
+        Its axes.
+    """
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    box, outer = ax.get_window_extent(renderer), ax.get_tightbbox(renderer)
+    pad = PAD_IN * fig.dpi
+    left, right = max(box.x0 - outer.x0, 0.0) + pad, max(outer.x1 - box.x1, 0.0) + pad
+    bottom, top = max(box.y0 - outer.y0, 0.0) + pad, max(outer.y1 - box.y1, 0.0) + pad
+    width, height = box.width + left + right, box.height + bottom + top
+    fig.set_size_inches(width / fig.dpi, height / fig.dpi)
+    fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height, top=1 - top / height)
 
 
 def speed_distance(runs: Sequence[Run], labels: Sequence[str], units: str) -> bytes:
@@ -68,9 +92,11 @@ def energy_breakdown(runs: Sequence[Run], labels: Sequence[str]) -> bytes:
     labels : sequence of str
         Their names.
     """
-    fig = Figure(figsize=(10, 1.6 + 1.3 * len(runs)))
-    plot_energy(list(runs), ax=fig.subplots(), labels=labels)
-    return png(fig, tight=True)
+    fig = Figure(figsize=(10, 1.6 + 1.3 * len(runs)), dpi=DPI)
+    ax = fig.subplots()
+    plot_energy(list(runs), ax=ax, labels=labels)
+    fit_around_axes(fig, ax)
+    return png(fig)
 
 
 def curve_speeds(series: Sequence[tuple[str, Sequence[float], Sequence[float]]], distance_unit: str,
