@@ -180,22 +180,88 @@ def modern_checks(results: tuple[CurvingResult, ...], params: TruckParams, unbal
     -------
     tuple of ModernCheck
 
+    Notes
+    -----
+    The formulas are those of :func:`modern_columns`, applied to this one problem.
+
     References
     ----------
     49 CFR 213.57(d)(1), 213.329(d)(1), 213.333 table 1, Part 238 appendix C; Weinstock (1984).
     """
     n0 = results[0].static_wheel_load_n
-    vertical = np.array([r.vertical_n for r in results])        # (trucks, 4)
-    lateral = np.array([r.lateral_n for r in results])
+    vertical = np.array([[r.vertical_n] for r in results], dtype=float)        # (trucks, 1, 4)
+    lateral = np.array([[r.lateral_n] for r in results], dtype=float)
+    values = modern_columns(vertical, lateral, np.array([n0], dtype=float))
+    return checks_of(params, n0, unbalance_m, [v[0] for v in values.tolist()])
+
+
+def modern_columns(vertical_n: np.ndarray, lateral_n: np.ndarray, static_wheel_load_n: np.ndarray) -> np.ndarray:
+    """The force checks of the module table over many problems (the worst over the trucks of each).
+
+    .. math:: \\min\\frac{N}{N_0}, \\quad \\max\\frac{|L|}{N}, \\quad \\max\\frac{|L_o + L_i|}{2 N_0}, \\quad
+              \\max\\frac{|L_1 + L_3|}{N_1 + N_3}, \\quad \\min\\frac{N_1 + N_3}{2 N_0}, \\quad
+              \\max\\left(\\frac{|L_o|}{N_o} + \\frac{|L_i|}{N_i}\\right)
+
+    (an unloaded wheel or truck side has an infinite L/V; the truck sides are taken on each rail).
+
+    Parameters
+    ----------
+    vertical_n, lateral_n : ndarray, shape (trucks, n, 4)
+        Vertical wheel loads [N] and lateral forces on the rail [N], wheels ordered front outer, front inner, rear
+        outer, rear inner.
+    static_wheel_load_n : ndarray, shape (n,)
+        Static wheel load :math:`N_0` of each problem's vehicle [N].
+
+    Returns
+    -------
+    ndarray, shape (6, n)
+        Single-wheel vertical load ratio, single-wheel L/V, net axle L/V, truck-side L/V, truck-side vertical load
+        ratio and axle-sum L/V [-].
+
+    References
+    ----------
+    49 CFR 213.333 table 1, Part 238 appendix C; Weinstock (1984).
+    """
+    vertical, lateral, n0 = vertical_n, lateral_n, static_wheel_load_n
     with np.errstate(divide="ignore", invalid="ignore"):
         wheel_lv = np.where(vertical > 0.0, np.abs(lateral) / np.where(vertical > 0.0, vertical, 1.0), np.inf)
-    side_v = np.stack([vertical[:, 0] + vertical[:, 2], vertical[:, 1] + vertical[:, 3]], axis=1)
-    side_l = np.abs(np.stack([lateral[:, 0] + lateral[:, 2], lateral[:, 1] + lateral[:, 3]], axis=1))
+    side_v = np.stack([vertical[..., 0] + vertical[..., 2], vertical[..., 1] + vertical[..., 3]], axis=2)
+    side_l = np.abs(np.stack([lateral[..., 0] + lateral[..., 2], lateral[..., 1] + lateral[..., 3]], axis=2))
     with np.errstate(divide="ignore", invalid="ignore"):
         side_lv = np.where(side_v > 0.0, side_l / np.where(side_v > 0.0, side_v, 1.0), np.inf)
     axle_static = 2.0 * n0
-    net_axle = np.abs(lateral[:, 0::2] + lateral[:, 1::2]) / axle_static
-    axle_sum = wheel_lv[:, 0::2] + wheel_lv[:, 1::2]
+    net_axle = np.abs(lateral[..., 0::2] + lateral[..., 1::2]) / axle_static[:, None]
+    axle_sum = wheel_lv[..., 0::2] + wheel_lv[..., 1::2]
+    every = (0, 2)
+    return np.array([vertical.min(axis=every) / n0, wheel_lv.max(axis=every), net_axle.max(axis=every),
+                     side_lv.max(axis=every), side_v.min(axis=every) / (2.0 * n0), axle_sum.max(axis=every)])
+
+
+def checks_of(params: TruckParams, static_wheel_load_n: float, unbalance_m: float, values: list[float]) \
+        -> tuple[ModernCheck, ...]:
+    """The :class:`ModernCheck` tuple of one problem: the static-lean test at its unbalance and the six force
+    checks ``values`` of :func:`modern_columns`.
+
+    Parameters
+    ----------
+    params : TruckParams
+        Vehicle parameters (flange angle, friction).
+    static_wheel_load_n : float
+        Static wheel load [N].
+    unbalance_m : float
+        Cant deficiency [m].
+    values : list of float
+        The problem's column of :func:`modern_columns`.
+
+    Returns
+    -------
+    tuple of ModernCheck
+
+    References
+    ----------
+    49 CFR 213.57(d)(1), 213.329(d)(1), 213.333 table 1, Part 238 appendix C; Weinstock (1984).
+    """
+    wheel_load, wheel_lv, net_axle, side_lv, side_load, axle_sum = values
     raised, floor = static_lean(params, unbalance_m)
     cfr = "49 CFR 213.333 table 1; Part 238 app. C"
     qualification = "49 CFR 213.57(d)(1){item}; 213.329(d)(1){item}"
@@ -205,19 +271,16 @@ def modern_checks(results: tuple[CurvingResult, ...], params: TruckParams, unbal
         ModernCheck("static_lean_floor_roll", "Floor roll angle to the horizontal, static lean",
                     qualification.format(item="(ii)"), math.degrees(floor), math.degrees(FLOOR_ROLL_MAX_RAD), "max",
                     "deg"),
-        ModernCheck("wheel_vertical_load", "Single-wheel vertical load ratio", cfr,
-                    float(vertical.min() / n0), WHEEL_LOAD_MIN, "min"),
-        ModernCheck("wheel_l_over_v", "Single-wheel L/V (Nadal, mu = 0.5)", cfr, float(wheel_lv.max()),
+        ModernCheck("wheel_vertical_load", "Single-wheel vertical load ratio", cfr, wheel_load, WHEEL_LOAD_MIN, "min"),
+        ModernCheck("wheel_l_over_v", "Single-wheel L/V (Nadal, mu = 0.5)", cfr, wheel_lv,
                     nadal_limit(params.flange_angle_rad, CFR_FRICTION), "max"),
-        ModernCheck("net_axle_l_over_v", "Net axle lateral force / static axle load", cfr, float(net_axle.max()),
-                    net_axle_l_over_v_limit(axle_static), "max"),
-        ModernCheck("truck_side_l_over_v", "Truck-side L/V", cfr, float(side_lv.max()), TRUCK_SIDE_L_OVER_V_MAX,
-                    "max"),
-        ModernCheck("truck_side_vertical_load", "Truck-side vertical load ratio", cfr,
-                    float(side_v.min() / (2.0 * n0)), TRUCK_SIDE_LOAD_MIN, "min"),
-        ModernCheck("axle_sum_l_over_v", "Axle-sum L/V (Weinstock)", "Weinstock (1984), ASME 84-WA/RT-1",
-                    float(axle_sum.max()), weinstock_limit(params.flange_angle_rad, params.friction_coefficient),
-                    "max"),
+        ModernCheck("net_axle_l_over_v", "Net axle lateral force / static axle load", cfr, net_axle,
+                    net_axle_l_over_v_limit(2.0 * static_wheel_load_n), "max"),
+        ModernCheck("truck_side_l_over_v", "Truck-side L/V", cfr, side_lv, TRUCK_SIDE_L_OVER_V_MAX, "max"),
+        ModernCheck("truck_side_vertical_load", "Truck-side vertical load ratio", cfr, side_load, TRUCK_SIDE_LOAD_MIN,
+                    "min"),
+        ModernCheck("axle_sum_l_over_v", "Axle-sum L/V (Weinstock)", "Weinstock (1984), ASME 84-WA/RT-1", axle_sum,
+                    weinstock_limit(params.flange_angle_rad, params.friction_coefficient), "max"),
     )
 
 

@@ -224,24 +224,24 @@ def evaluate_criteria(results: tuple[CurvingResult, ...], params: TruckParams, *
     ----------
     Report sec. 2.5, criteria a-d.
     """
-    return _criteria_of([[r] for r in results], params, rail=rail, ties=ties)[0]
+    n0 = results[0].static_wheel_load_n
+    limits = _limits(params, n0, np.array([float(results[0].radius_m)]), rail=rail, ties=ties)
+    return _criteria_of([[r] for r in results], limits, np.array([n0], dtype=float))[0]
 
 
-def _criteria_of(trucks: list[list[CurvingResult]], params: TruckParams, *, rail: str, ties: str) \
+def _criteria_of(trucks: list[list[CurvingResult]], limits: np.ndarray, static: np.ndarray) \
         -> list[tuple[Criterion, ...]]:
-    """:func:`evaluate_criteria` of many problems in one :func:`criteria_arrays` call: ``trucks[t][k]`` is truck
-    ``t`` solved on problem ``k``."""
+    """The :class:`Criterion` tuples of many problems from one :func:`_criteria_columns` call: ``trucks[t][k]`` is
+    truck ``t`` solved on problem ``k``, ``limits`` and ``static`` the columns of :func:`_limits`."""
     lateral = np.array([[r.lateral_n for r in truck] for truck in trucks])
     vertical = np.array([[r.vertical_n for r in truck] for truck in trucks])
-    first = trucks[0]
-    c = criteria_arrays(lateral, vertical, first[0].static_wheel_load_n, np.array([r.radius_m for r in first]),
-                        params, rail=rail, ties=ties)
+    c = _criteria_columns(lateral, vertical, static, limits)
     names = ["leading" if truck[0].leading else "trailing" for truck in trucks]
     value, limit, use = c.value.tolist(), c.limit.tolist(), c.utilisation.tolist()
     truck, where = c.truck.tolist(), c.where.tolist()
     places = [_SIDE_NAMES if name == "truck_side_l_over_v" else _WHEEL_NAMES for name in CRITERIA]
     return [tuple(Criterion(name, value[i][k], limit[i][k], use[i][k], names[truck[i][k]], places[i][where[i][k]])
-                  for i, name in enumerate(CRITERIA)) for k in range(len(first))]
+                  for i, name in enumerate(CRITERIA)) for k in range(len(trucks[0]))]
 
 
 @dataclass(frozen=True)
@@ -273,6 +273,17 @@ def _worst(values: np.ndarray, largest: bool) -> tuple[np.ndarray, np.ndarray, n
         truck = best.argmin(axis=0)
     cols = np.arange(best.shape[1])
     return best[truck, cols], truck, within[truck, cols]
+
+
+def _limits(params: TruckParams, static_wheel_load_n: float, radii: np.ndarray, *, rail: str, ties: str) \
+        -> np.ndarray:
+    """The limits of :data:`CRITERIA` at each problem's radius, ``(len(CRITERIA), n)`` (see :func:`criteria_arrays`)."""
+    n = radii.size
+    unique, inverse = np.unique(radii, return_inverse=True)
+    shift = np.array([track_shift_limit_n(2.0 * static_wheel_load_n, r, rail=rail, ties=ties) for r in unique])
+    return np.array([np.full(n, LOAD_RATIO_LIMIT), np.full(n, WHEEL_L_OVER_V_LIMIT),
+                     np.full(n, nadal_limit(params.flange_angle_rad, params.friction_coefficient)),
+                     np.full(n, truck_side_limit(static_wheel_load_n)), shift[inverse].reshape(n)])
 
 
 def criteria_arrays(lateral_n: np.ndarray, vertical_n: np.ndarray, static_wheel_load_n: float, radius_m: np.ndarray,
@@ -307,21 +318,23 @@ def criteria_arrays(lateral_n: np.ndarray, vertical_n: np.ndarray, static_wheel_
     ----------
     Report sec. 2.5, criteria a-d.
     """
-    lat, vert = np.asarray(lateral_n, dtype=float), np.asarray(vertical_n, dtype=float)
     radii = np.asarray(radius_m, dtype=float)
-    unique, inverse = np.unique(radii, return_inverse=True)
-    shift = np.array([track_shift_limit_n(2.0 * static_wheel_load_n, r, rail=rail, ties=ties) for r in unique])
+    limits = _limits(params, static_wheel_load_n, radii, rail=rail, ties=ties)
+    return _criteria_columns(lateral_n, vertical_n, np.full(radii.size, float(static_wheel_load_n)), limits)
+
+
+def _criteria_columns(lateral_n: np.ndarray, vertical_n: np.ndarray, static: np.ndarray, limits: np.ndarray) \
+        -> CriteriaArrays:
+    """:func:`criteria_arrays` with each problem's static wheel load [N] and limits given: problems of several
+    vehicles in one call."""
+    lat, vert = np.asarray(lateral_n, dtype=float), np.asarray(vertical_n, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         lv = np.where(vert > 0.0, np.abs(lat) / np.where(vert > 0.0, vert, 1.0), np.inf)
         side_v = np.stack([vert[..., 0] + vert[..., 2], vert[..., 1] + vert[..., 3]], axis=2)
         side_l = np.abs(np.stack([lat[..., 0] + lat[..., 2], lat[..., 1] + lat[..., 3]], axis=2))
         side = np.where(side_v > 0.0, side_l / np.where(side_v > 0.0, side_v, 1.0), np.inf)
-    n = radii.size
-    ratio = _worst(vert / static_wheel_load_n, largest=False)
+    ratio = _worst(vert / static[:, None], largest=False)
     wheel = _worst(lv, largest=True)
-    limits = np.array([np.full(n, LOAD_RATIO_LIMIT), np.full(n, WHEEL_L_OVER_V_LIMIT),
-                       np.full(n, nadal_limit(params.flange_angle_rad, params.friction_coefficient)),
-                       np.full(n, truck_side_limit(static_wheel_load_n)), shift[inverse].reshape(n)])
     worst = [ratio, wheel, wheel, _worst(side, largest=True), _worst(np.abs(lat), largest=True)]
     value = np.array([w[0] for w in worst])
     use = value / limits
@@ -434,28 +447,90 @@ def assess_curves(vehicle: Vehicle | TruckParams, radii_m, superelevations_m, sp
     ----------
     Report sec. 2.5 and App. C.
     """
-    from ipeep.curving.modern import curve_transition_comfort, modern_checks  # they build on this module
+    return assess_vehicles([vehicle], radii_m, superelevations_m, speeds_m_per_s, rail=rail, ties=ties, wind=wind,
+                           wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
+                           active_roll_rad=active_roll_rad, corridor=corridor, load_factor=load_factor,
+                           models=None if models is None else [models], transitions_m=transitions_m)[0]
 
-    params = _params(vehicle, corridor, load_factor) if models is None else models[0].params
+
+def assess_vehicles(vehicles, radii_m, superelevations_m, speeds_m_per_s, *,
+                    rail: Literal["cwr", "bolted"] = "cwr", ties: Literal["new", "compacted"] = "compacted",
+                    wind: bool = True, wind_pressure_pa: float = WIND_PRESSURE_PA, buff_force_n: float = 0.0,
+                    active_roll_rad: float | None = None, corridor: Corridor | None = None, load_factor: float = 0.0,
+                    models=None, transitions_m=None) -> list[list[SafetyAssessment]]:
+    """:func:`assess_curves` of several vehicles on the same curves and speeds: the trucks of all the vehicles
+    solved in one batch (:func:`~ipeep.curving.truck.solve_models`), the criteria and today's limits of all the
+    problems evaluated as columns.
+
+    Each problem iterates on its own inside the batch, so every assessment equals the one :func:`assess_curving`
+    gives alone, bit for bit.
+
+    Parameters
+    ----------
+    vehicles : sequence of Vehicle or TruckParams
+        The vehicles (each with a ``suspension`` block) or their curving parameters.
+    radii_m, superelevations_m, speeds_m_per_s : sequence of float
+        Curve radius [m], superelevation [m] and speed [m/s] of each problem (equal lengths).
+    models : sequence of pairs of TruckModel, optional
+        Pre-built leading and trailing truck models of each vehicle (their parameters are then used).
+    transitions_m, rail, ties, wind, wind_pressure_pa, buff_force_n, active_roll_rad, corridor, load_factor
+        As for :func:`assess_curves`.
+
+    Returns
+    -------
+    list of list of SafetyAssessment
+        ``out[j][k]``: vehicle ``j`` on problem ``k``.
+
+    Raises
+    ------
+    ConvergenceError
+        A problem has no solution (the first vehicle's first such problem's reason).
+
+    References
+    ----------
+    Report sec. 2.5 and App. C.
+    """
+    from ipeep.curving.modern import checks_of, curve_transition_comfort, modern_columns
+    from ipeep.curving.truck import solve_models
+
     if models is None:
-        models = (truck_model(params, leading=True), truck_model(params, leading=False))
+        params = [_params(v, corridor, load_factor) for v in vehicles]
+        models = [(truck_model(p, leading=True), truck_model(p, leading=False)) for p in params]
+    else:
+        params = [pair[0].params for pair in models]
     pressure = wind_pressure_pa if wind else 0.0
-    solved = [m.solve_many(radii_m, superelevations_m, speeds_m_per_s, wind_pressure_pa=pressure,
-                           buff_force_n=buff_force_n, active_roll_rad=active_roll_rad) for m in models]
-    for results in zip(*solved, strict=True):
-        for r in results:
-            if isinstance(r, ConvergenceError):
-                raise r
-    criteria = _criteria_of(solved, params, rail=rail, ties=ties)
-    transitions = [None] * len(solved[0]) if transitions_m is None else list(transitions_m)
+    radii = [float(r) for r in radii_m]
+    solved = solve_models([m for pair in models for m in pair], radii, superelevations_m, speeds_m_per_s,
+                          wind_pressure_pa=pressure, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
+    n = len(radii)
+    limits, static = [], []
+    for j, p in enumerate(params):
+        for results in zip(solved[2 * j], solved[2 * j + 1], strict=True):
+            for r in results:
+                if isinstance(r, ConvergenceError):
+                    raise r
+        n0 = solved[2 * j][0].static_wheel_load_n
+        limits.append(_limits(p, n0, np.array(radii, dtype=float), rail=rail, ties=ties))
+        static.append(np.full(n, n0))
+    trucks = [[r for j in range(len(params)) for r in solved[2 * j + t]] for t in (0, 1)]
+    static_column = np.concatenate(static)
+    criteria = _criteria_of(trucks, np.concatenate(limits, axis=1), static_column)
+    vertical = np.array([[r.vertical_n for r in truck] for truck in trucks], dtype=float)
+    lateral = np.array([[r.lateral_n for r in truck] for truck in trucks], dtype=float)
+    modern = modern_columns(vertical, lateral, static_column).T.tolist()
+    transitions = [None] * n if transitions_m is None else list(transitions_m)
     out = []
-    for k, (radius, cant, speed, transition) in enumerate(zip(radii_m, superelevations_m, speeds_m_per_s,
-                                                              transitions, strict=True)):
-        results = tuple(s[k] for s in solved)
-        out.append(SafetyAssessment(
-            radius_m=radius, superelevation_m=cant, speed_m_per_s=speed, unbalance_m=results[0].unbalance_m,
-            rail=rail, ties=ties, wind=wind, criteria=criteria[k],
-            results=results, modern=modern_checks(results, params, results[0].unbalance_m),
-            comfort_on_curve=None if transition is None or not speed > 0 else curve_transition_comfort(
-                params, radius, cant, speed, transition, active_roll_rad=active_roll_rad)))
+    for j, p in enumerate(params):
+        assessed = []
+        for k, (radius, cant, speed, transition) in enumerate(zip(radii_m, superelevations_m, speeds_m_per_s,
+                                                                  transitions, strict=True)):
+            results = (solved[2 * j][k], solved[2 * j + 1][k])
+            unbalance = results[0].unbalance_m
+            assessed.append(SafetyAssessment(
+                radius_m=radius, superelevation_m=cant, speed_m_per_s=speed, unbalance_m=unbalance, rail=rail,
+                ties=ties, wind=wind, criteria=criteria[j * n + k], results=results,
+                modern=checks_of(p, results[0].static_wheel_load_n, unbalance, modern[j * n + k]),
+                comfort_on_curve=None if transition is None or not speed > 0 else curve_transition_comfort(
+                    p, radius, cant, speed, transition, active_roll_rad=active_roll_rad)))
+        out.append(assessed)
     return out

@@ -514,17 +514,24 @@ class CurvingResult:
         return wheels_frame(self, WHEELS)
 
     def to_dict(self) -> dict:
-        """JSON-ready summary in SI, unit-suffixed keys."""
+        """JSON-ready summary in SI, unit-suffixed keys (the wheel quantities of the properties above, computed
+        on floats with the same operations)."""
         q = dict(zip(DOF_NAMES, self.displacements, strict=True))
+        vertical, n0 = self.vertical_n, self.static_wheel_load_n
+        lateral = [c + f + g for c, f, g in zip(self.lateral_creep_n, self.flange_n, self.gravitational_n,
+                                                strict=True)]
         wheels = {}
         for i, name in enumerate(WHEELS):
             wheels[name] = {
                 "lateral_creep_n": self.lateral_creep_n[i], "longitudinal_creep_n": self.longitudinal_creep_n[i],
                 "flange_n": self.flange_n[i], "gravitational_n": self.gravitational_n[i],
-                "lateral_n": float(self.lateral_n[i]), "vertical_n": self.vertical_n[i],
-                "l_over_v": float(self.l_over_v[i]), "load_ratio": float(self.load_ratio[i]),
+                "lateral_n": lateral[i], "vertical_n": vertical[i],
+                "l_over_v": abs(lateral[i]) / vertical[i] if vertical[i] > 0.0 else math.inf,
+                "load_ratio": vertical[i] / n0,
                 "f11_n": self.f11_n[i], "f22_n": self.f22_n[i], "creep_scale": self.creep_scale[i],
             }
+        sides = [abs(lateral[o] + lateral[i]) / (vertical[o] + vertical[i]) if vertical[o] + vertical[i] > 0
+                 else math.inf for o, i in ((0, 2), (1, 3))]
         return {
             "radius_m": self.radius_m, "superelevation_m": self.superelevation_m,
             "speed_m_per_s": self.speed_m_per_s, "unbalance_m": self.unbalance_m,
@@ -539,13 +546,14 @@ class CurvingResult:
             "on_lateral_stops": self.loads.on_lateral_stops,
             "flange_contact": ["outer" if c > 0 else "inner" if c < 0 else "none" for c in self.flange_contact],
             "wheels": wheels,
-            "axle_lateral_n": self.axle_lateral_n.tolist(), "axle_vertical_n": self.axle_vertical_n.tolist(),
-            "truck_side_l_over_v": {"outer": float(self.truck_side_l_over_v[0]),
-                                    "inner": float(self.truck_side_l_over_v[1])},
+            "axle_lateral_n": [lateral[0] + lateral[1], lateral[2] + lateral[3]],
+            "axle_vertical_n": [vertical[0] + vertical[1], vertical[2] + vertical[3]],
+            "truck_side_l_over_v": {"outer": sides[0], "inner": sides[1]},
             "static_wheel_load_n": self.static_wheel_load_n,
             "residual_relative": self.residual_relative, "iterations": self.iterations,
             "adhesion_limit": self.adhesion_limit, "notes": list(self.notes),
         }
+
 
 @dataclass(frozen=True)
 class CurvingBatch:
@@ -1045,3 +1053,33 @@ def solve_truck(params: TruckParams, radius_m: float, superelevation_m: float, s
         radius_m, superelevation_m, speed_m_per_s, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
         active_roll_rad=active_roll_rad, yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
         gravitational_stiffness=gravitational_stiffness)
+
+
+def solve_models(models, radii_m, superelevations_m, speeds_m_per_s, *, wind_pressure_pa: float = 0.0,
+                 buff_force_n: float = 0.0, active_roll_rad: float | None = None, yaw_torque_nm: float = 0.0,
+                 adhesion_limit: Literal["axle", "wheel", "both"] = "both", gravitational_stiffness: bool = True) \
+        -> list[list[CurvingResult | ConvergenceError]]:
+    """:meth:`TruckModel.solve_many` of several truck models on the same curves and speeds, in one batch.
+
+    Parameters
+    ----------
+    models : sequence of TruckModel
+        The trucks (any vehicles, leading or trailing).
+    radii_m, superelevations_m, speeds_m_per_s : array_like
+        Curve radius [m], superelevation [m] and speed [m/s] of each problem (equal lengths).
+    wind_pressure_pa, buff_force_n, active_roll_rad, yaw_torque_nm, adhesion_limit, gravitational_stiffness
+        As for :func:`solve_truck`, the same for every problem.
+
+    Returns
+    -------
+    list of list of CurvingResult or ConvergenceError
+        ``out[m][k]``: model ``m`` on problem ``k``, its result or the error saying why it has none.
+
+    References
+    ----------
+    Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
+    """
+    return [m.solve_many(radii_m, superelevations_m, speeds_m_per_s, wind_pressure_pa=wind_pressure_pa,
+                         buff_force_n=buff_force_n, active_roll_rad=active_roll_rad, yaw_torque_nm=yaw_torque_nm,
+                         adhesion_limit=adhesion_limit, gravitational_stiffness=gravitational_stiffness)
+            for m in models]

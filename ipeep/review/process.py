@@ -273,7 +273,7 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     """Curving safety of every vehicle type with truck data on the curves run at the highest unbalance; each
     curve keeps the vehicle closest to a limit."""
     from ipeep.curves import unbalance_at_speed
-    from ipeep.curving import assess_curves
+    from ipeep.curving import assess_vehicles
 
     vehicles = list({v.name: v for v in train.reviewed.vehicles if v.suspension is not None}.values())
     without = list({v.name: v for v in train.reviewed.vehicles if v.suspension is None})
@@ -296,12 +296,11 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     rows.sort(key=lambda r: -r[0])
     critical = rows[:CRITICAL_CURVES]
     # each vehicle's trucks solved on all the critical curves in one batch
-    per_vehicle = [assess_curves(v, [c.radius_m for _, _, c, _ in critical],
-                                 [c.superelevation for _, _, c, _ in critical], [s for *_, s in critical],
-                                 rail=ctx.corridor.rail, ties=ctx.corridor.ties, corridor=ctx.corridor,
-                                 load_factor=load_factor,
-                                 transitions_m=[min(c.spiral_in, c.spiral_out) or None for _, _, c, _ in critical])
-                   for v in vehicles]
+    per_vehicle = assess_vehicles(vehicles, [c.radius_m for _, _, c, _ in critical],
+                                  [c.superelevation for _, _, c, _ in critical], [s for *_, s in critical],
+                                  rail=ctx.corridor.rail, ties=ctx.corridor.ties, corridor=ctx.corridor,
+                                  load_factor=load_factor,
+                                  transitions_m=[min(c.spiral_in, c.spiral_out) or None for _, _, c, _ in critical])
     assessed = []
     for k, (unbalance, i, curve, speed) in enumerate(critical):
         vehicle, result = max(((v, results[k]) for v, results in zip(vehicles, per_vehicle, strict=True)),
