@@ -30,6 +30,7 @@ Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10); G. H. Golub and C. F. Van Loa
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from types import SimpleNamespace
 from typing import Any, NamedTuple
 
@@ -58,8 +59,8 @@ def _quotient_array(cond: np.ndarray, num: Any, den: Any, default: float) -> np.
     return np.where(cond, num / np.where(cond, den, 1.0), default)
 
 
-def _pick_array(values: tuple[float, ...], index: np.ndarray) -> np.ndarray:
-    return np.asarray(values)[index]
+def _pick_array(values: tuple, index: np.ndarray) -> np.ndarray:
+    return np.choose(index, values)
 
 
 SCALAR = SimpleNamespace(sqrt=math.sqrt, cbrt=math.cbrt, where=_where_scalar, maximum=max, minimum=min,
@@ -128,7 +129,8 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
     """
     p = params
     s = np.asarray(suspension_matrix, dtype=float)
-    condensed, to_wheelsets, inverse, from_wheelsets = _condensation(s)
+    suspension = tuple(map(tuple, s.tolist()))
+    condensed, to_wheelsets, inverse, from_wheelsets = _condensation(suspension)
     d2 = p.truck_frame_cg_height_m
     return Constants(  # Python floats throughout: a numpy scalar would slow every operation on one problem
         a1=float(p.half_gauge_m), lam=float(p.conicity), r0=float(p.wheel_radius_m),
@@ -137,7 +139,7 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
         f23=float(p.creep_reduction * f23_nm), nominal_wheel_load=float(nominal_wheel_load_n),
         centre_plate_offset=float(p.centre_plate_offset_m),
         levers=(float(p.carbody_cg_height_m - d2), float(p.d4 - d2), float(p.buff_height_m - d2)),
-        suspension=tuple(map(tuple, s.tolist())),
+        suspension=suspension,
         rows=tuple(tuple(int(j) for j in np.flatnonzero(row)) for row in s),
         curvature_load=tuple(np.asarray(curvature_load, dtype=float).tolist()),
         condensed=condensed, to_wheelsets=to_wheelsets, truck_inverse=inverse, from_wheelsets=from_wheelsets,
@@ -147,14 +149,16 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
         flange_load=float(p.rail_lateral_stiffness_n_per_m) * float(p.flange_clearance_m))
 
 
-def _condensation(s: np.ndarray) -> tuple:
+@lru_cache(maxsize=64)
+def _condensation(s: tuple[tuple[float, ...], ...]) -> tuple:
     """:math:`S_{ww} - S_{wt} T^{-1} S_{tw}`, :math:`S_{wt} T^{-1}`, :math:`T^{-1}` and :math:`T^{-1} S_{tw}`, exact.
 
     Every float is an integer over a power of two, so with all entries over a common power ``D`` the four
     matrices are integer polynomials over ``D det T`` (the inverse is the adjugate over the determinant); each is
-    computed in Python's integers and rounded once to the nearest float (``int / int`` rounds correctly).
+    computed in Python's integers and rounded once to the nearest float (``int / int`` rounds correctly). Kept
+    per matrix: the leading and trailing trucks of a vehicle have the same suspension matrix.
     """
-    ratios = [[x.as_integer_ratio() for x in row] for row in s.tolist()]
+    ratios = [[x.as_integer_ratio() for x in row] for row in s]
     scale = max(den for row in ratios for _, den in row)
     m = [[num * (scale // den) for num, den in row] for row in ratios]
     (a, b, c), (d, e, g), (h, k, l_) = ([m[i][j] for j in _T] for i in _T)

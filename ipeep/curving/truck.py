@@ -622,6 +622,167 @@ def _take(p: eq.Problem, index: np.ndarray) -> eq.Problem:
     return eq.Problem(*(tuple(x[index] for x in v) if isinstance(v, tuple) else v[index] for v in p))
 
 
+class _BatchConstants:
+    """The constants of a batch: one model's own :class:`~ipeep.curving.equilibrium.Constants` (floats, the same
+    for every problem), or those of several models with one column per problem, every float a row of one 2-D
+    array so that the problems still iterating are taken in one indexing operation."""
+
+    def __init__(self, constants: eq.Constants, table: np.ndarray | None = None, shapes: tuple = ()) -> None:
+        self.constants, self.table, self.shapes = constants, table, shapes
+
+    @classmethod
+    def of(cls, models: list[TruckModel], n: int) -> _BatchConstants:
+        """``n`` problems of each model, model after model. The suspension rows list the columns where any
+        model's row is not zero: a zero term adds nothing to a finite sum, so every problem's sums are its own
+        model's."""
+        if len(models) == 1:
+            return cls(models[0].constants)
+        cs = [m.constants for m in models]
+
+        def shape(v):
+            return tuple(shape(x) for x in v) if isinstance(v, tuple) else None
+
+        def flat(v):
+            return [y for x in v for y in flat(x)] if isinstance(v, tuple) else [v]
+
+        shapes = tuple((name, shape(getattr(cs[0], name))) for name in eq.Constants._fields if name != "rows")
+        table = np.array([[x for name, _ in shapes for x in flat(getattr(c, name))] for c in cs], dtype=float)
+        rows = tuple(tuple(sorted({j for c in cs for j in c.rows[i]})) for i in range(len(cs[0].rows)))
+        return cls._from_table(np.repeat(table, n, axis=0).T.copy(), rows, shapes)
+
+    @classmethod
+    def _from_table(cls, table: np.ndarray, rows: tuple, shapes: tuple) -> _BatchConstants:
+        values = iter(table)
+
+        def build(shape):
+            return next(values) if shape is None else tuple(build(s) for s in shape)
+
+        return cls(eq.Constants(rows=rows, **{name: build(shape) for name, shape in shapes}), table, shapes)
+
+    def take(self, index: np.ndarray) -> _BatchConstants:
+        """The constants of the problems ``index``."""
+        if self.table is None:
+            return self
+        return self._from_table(self.table[:, index], self.constants.rows, self.shapes)
+
+
+def _solve_columns(models: list[TruckModel], radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, *,
+                   wind_pressure_pa: float, buff_force_n: float, active_roll_rad: float | None, yaw_torque_nm: float,
+                   adhesion_limit: str, gravitational_stiffness: bool) -> list[CurvingBatch]:
+    """The problems of every model solved together on numpy columns (model after model, ``len(radii)`` problems
+    each): one :class:`CurvingBatch` per model. The trucks of one parameter set share their body loads."""
+    n = radii.size
+    batch_constants = _BatchConstants.of(models, n)
+    c = batch_constants.constants
+    shared: dict[int, tuple[BodyLoads, ...]] = {}
+    for m in models:
+        if id(m.params) not in shared:
+            shared[id(m.params)] = tuple(
+                body_loads(m.params, r, e, v, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
+                           active_roll_rad=active_roll_rad)
+                for r, e, v in zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
+    loads = [ld for m in models for ld in shared[id(m.params)]]
+    normal = np.array([ld.wheel_normal_n for ld in loads], dtype=float).reshape(len(loads), 4)
+    columns = (np.array([getattr(ld, name) for ld in loads], dtype=float) for name in _LOAD_COLUMNS)
+    all_radii, all_cants, all_speeds = (np.tile(x, len(models)) for x in (radii, cants, speeds))
+    gauge = models[0].params.gauge if len(models) == 1 else np.repeat([m.params.gauge for m in models], n)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        problem = eq.problem(eq.ARRAY, c, tuple(np.ascontiguousarray(normal.T)), *columns, all_radii, yaw_torque_nm,
+                             gravitational_stiffness)
+        iterations, w, scale, config, failure = _iterate_batch(batch_constants, problem, adhesion_limit, all_radii,
+                                                               all_speeds)
+        out = eq.outputs(eq.ARRAY, c, problem, w, scale, config[0], config[1])
+    unbalance = eq.unbalance(eq.ARRAY, all_radii, all_cants, all_speeds, gauge)
+    arrays = dict(
+        radius_m=all_radii, superelevation_m=all_cants, speed_m_per_s=all_speeds, unbalance_m=unbalance,
+        displacements=np.column_stack(out.displacements), flange_contact=np.column_stack(config),
+        lateral_creep_n=np.column_stack(out.lateral_creep), longitudinal_creep_n=np.column_stack(out.longitudinal_creep),
+        flange_n=np.column_stack(out.flange), gravitational_n=np.column_stack(out.gravitational), vertical_n=normal,
+        creep_scale=np.column_stack(scale), f11_n=np.column_stack(out.f11), f22_n=np.column_stack(out.f22),
+        f23_nm=np.column_stack(problem.f23), suspension_forces=np.column_stack(out.suspension_forces),
+        residual_relative=out.residual, iterations=iterations)
+    return [CurvingBatch(**{k: v[i * n:(i + 1) * n] for k, v in arrays.items()}, loads=tuple(loads[i * n:(i + 1) * n]),
+                         failure=failure[i * n:(i + 1) * n], static_wheel_load_n=0.5 * m.params.static_axle_load_n)
+            for i, m in enumerate(models)]
+
+
+def _iterate_batch(constants: _BatchConstants, p: eq.Problem, adhesion_limit: str, radii: np.ndarray,
+                   speeds: np.ndarray):
+    """The adhesion iteration of a batch: problems leave it as they settle or fail."""
+    c = constants.constants
+    n = len(radii)
+    w_out = [np.full(n, np.nan) for _ in range(4)]
+    scale_out = [np.ones(n) for _ in range(4)]
+    config_out = [np.zeros(n, dtype=int), np.zeros(n, dtype=int)]
+    iterations = np.zeros(n, dtype=int)
+    failure: list[str | None] = [None] * n
+    idx = np.arange(n)  # the problems still iterating
+    ones = np.ones(n)
+    scale = previous = (ones, ones, ones, ones)
+    config = (np.zeros(n, dtype=int), np.zeros(n, dtype=int))
+    for iteration in count(1):
+        w, config, ok = _flanging_batch(constants, p, eq.creep_sums(p, scale), config)
+        creep_x, creep_y = eq.creepages(c, p, *w)
+        new = eq.adhesion_scale(eq.ARRAY, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
+        going = ok & ~eq.settled(new, scale)
+        last = iteration >= MAX_ADHESION_ITERATIONS
+        leaving = ~going | last
+        if leaving.any():
+            k = idx[leaving]
+            for out, value in zip((*w_out, *scale_out, *config_out), (*w, *scale, *config), strict=True):
+                out[k] = value[leaving]
+            iterations[k] = iteration
+            for j in idx[~ok]:
+                failure[j] = _NO_CONFIGURATION
+            if last:
+                for j, row in zip(idx[going], np.column_stack(new)[going], strict=True):
+                    failure[j] = _unsettled(radii[j], speeds[j], row)
+                break
+            if not going.any():
+                break
+            idx, p, constants = idx[going], _take(p, going), constants.take(going)
+            c = constants.constants
+            config, new, scale, previous = (tuple(x[going] for x in v) for v in (config, new, scale, previous))
+        previous, scale = scale, eq.next_scale(eq.ARRAY, iteration, previous, scale, new)
+    return iterations, tuple(w_out), tuple(scale_out), tuple(config_out), tuple(failure)
+
+
+def _flanging_batch(constants: _BatchConstants, p: eq.Problem, sums: tuple, first: tuple):
+    """:meth:`TruckModel._flanging_one` for a batch: each problem tries its configuration ``first``, then the others
+    in order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
+    found."""
+    c = constants.constants
+    equations = eq.wheelset_equations(c, p, sums)
+    w = eq.solve_wheelsets(c, equations, *first)
+    ok = eq.consistent(eq.ARRAY, c, w[0], w[2], *first)
+    if ok.all():
+        return w, first, ok
+    w, config = [x.copy() for x in w], [x.copy() for x in first]
+    rest = np.flatnonzero(~ok)
+    sub = tuple(x[rest] for x in equations)
+    c_rest = constants.take(rest).constants
+    open_ = np.ones(rest.size, dtype=bool)
+    for k1, k2 in eq.FLANGE_ORDER:
+        trial = open_ & ((first[0][rest] != k1) | (first[1][rest] != k2))
+        if not trial.any():
+            continue
+        wk = eq.solve_wheelsets(c_rest, sub, k1, k2)
+        good = trial & eq.consistent(eq.ARRAY, c_rest, wk[0], wk[2], k1, k2)
+        rows = rest[good]
+        for out, value in zip(w, wk, strict=True):
+            out[rows] = value[good]
+        config[0][rows], config[1][rows] = k1, k2
+        ok[rows] = True
+        open_ &= ~good
+        if not open_.any():
+            break
+    return tuple(w), tuple(config), ok
+
+
+_nominal_contact = lru_cache(maxsize=64)(hertz_contact)
+""":func:`~ipeep.curving.contact.hertz_contact` kept per wheel, rail and load (the two trucks of a vehicle share it)."""
+
+
 class TruckModel:
     """The assembled model of one truck (leading or trailing) for repeated steady-state solutions."""
 
@@ -633,8 +794,8 @@ class TruckModel:
         self.suspension_curvature_load = self.elements.curvature_load
         p = params
         nominal = 0.5 * p.static_axle_load_n
-        self.nominal_patch = hertz_contact(p.wheel_radius_m, p.rail_crown_radius_m, nominal, p.youngs_modulus_pa,
-                                           p.poisson_ratio)
+        self.nominal_patch = _nominal_contact(p.wheel_radius_m, p.rail_crown_radius_m, nominal, p.youngs_modulus_pa,
+                                              p.poisson_ratio)
         self.nominal_wheel_load_n = nominal
         patch = self.nominal_patch
         self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,
@@ -734,10 +895,8 @@ class TruckModel:
         if radii.size <= SCALAR_BATCH_SIZE:
             return [self._solve_or_error(r, e, v, options) for r, e, v in zip(radii.tolist(), cants.tolist(),
                                                                                speeds.tolist(), strict=True)]
-        batch = self.solve_batch(radii, cants, speeds, **options)
-        return [ConvergenceError(batch.failure[k]) if batch.failure[k] is not None
-                else self._result(batch, k, wind_pressure_pa, buff_force_n, adhesion_limit)
-                for k in range(len(batch.failure))]
+        return self._results(self.solve_batch(radii, cants, speeds, **options), wind_pressure_pa, buff_force_n,
+                             adhesion_limit)
 
     def _solve_or_error(self, radius: float, cant: float, speed: float, options: dict) \
             -> CurvingResult | ConvergenceError:
@@ -797,119 +956,37 @@ class TruckModel:
                 return _stacked(solved)
         return self._solve_columns(radii, cants, speeds, **options)
 
-    def _solve_columns(self, radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, *, wind_pressure_pa: float,
-                       buff_force_n: float, active_roll_rad: float | None, yaw_torque_nm: float, adhesion_limit: str,
-                       gravitational_stiffness: bool) -> CurvingBatch:
+    def _solve_columns(self, radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, **options) -> CurvingBatch:
         """:meth:`solve_batch` on numpy columns, one entry per problem."""
-        p, c = self.params, self.constants
-        loads = tuple(body_loads(p, r, e, v, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
-                                 active_roll_rad=active_roll_rad)
-                      for r, e, v in zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
-        normal = np.array([ld.wheel_normal_n for ld in loads], dtype=float).reshape(len(loads), 4)
-        columns = (np.array([getattr(ld, name) for ld in loads], dtype=float) for name in _LOAD_COLUMNS)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            problem = eq.problem(eq.ARRAY, c, tuple(np.ascontiguousarray(normal.T)), *columns, radii, yaw_torque_nm,
-                                 gravitational_stiffness)
-            iterations, w, scale, config, failure = self._iterate_batch(problem, adhesion_limit, radii, speeds)
-            out = eq.outputs(eq.ARRAY, c, problem, w, scale, config[0], config[1])
-        return CurvingBatch(
-            radius_m=radii, superelevation_m=cants, speed_m_per_s=speeds,
-            unbalance_m=eq.unbalance(eq.ARRAY, radii, cants, speeds, p.gauge), loads=loads,
-            displacements=np.column_stack(out.displacements), flange_contact=np.column_stack(config),
-            lateral_creep_n=np.column_stack(out.lateral_creep),
-            longitudinal_creep_n=np.column_stack(out.longitudinal_creep), flange_n=np.column_stack(out.flange),
-            gravitational_n=np.column_stack(out.gravitational), vertical_n=normal, creep_scale=np.column_stack(scale),
-            f11_n=np.column_stack(out.f11), f22_n=np.column_stack(out.f22), f23_nm=np.column_stack(problem.f23),
-            suspension_forces=np.column_stack(out.suspension_forces), residual_relative=out.residual,
-            iterations=iterations, failure=failure, static_wheel_load_n=0.5 * p.static_axle_load_n)
+        return _solve_columns([self], radii, cants, speeds, **options)[0]
 
-    def _iterate_batch(self, p: eq.Problem, adhesion_limit: str, radii: np.ndarray, speeds: np.ndarray):
-        """The adhesion iteration of a batch: problems leave it as they settle or fail."""
-        c = self.constants
-        n = len(radii)
-        w_out = [np.full(n, np.nan) for _ in range(4)]
-        scale_out = [np.ones(n) for _ in range(4)]
-        config_out = [np.zeros(n, dtype=int), np.zeros(n, dtype=int)]
-        iterations = np.zeros(n, dtype=int)
-        failure: list[str | None] = [None] * n
-        idx = np.arange(n)  # the problems still iterating
-        ones = np.ones(n)
-        scale = previous = (ones, ones, ones, ones)
-        config = (np.zeros(n, dtype=int), np.zeros(n, dtype=int))
-        for iteration in count(1):
-            w, config, ok = self._flanging_batch(p, eq.creep_sums(p, scale), config)
-            creep_x, creep_y = eq.creepages(c, p, *w)
-            new = eq.adhesion_scale(eq.ARRAY, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
-            going = ok & ~eq.settled(new, scale)
-            last = iteration >= MAX_ADHESION_ITERATIONS
-            leaving = ~going | last
-            if leaving.any():
-                k = idx[leaving]
-                for out, value in zip((*w_out, *scale_out, *config_out), (*w, *scale, *config), strict=True):
-                    out[k] = value[leaving]
-                iterations[k] = iteration
-                for j in idx[~ok]:
-                    failure[j] = _NO_CONFIGURATION
-                if last:
-                    for j, row in zip(idx[going], np.column_stack(new)[going], strict=True):
-                        failure[j] = _unsettled(radii[j], speeds[j], row)
-                    break
-                if not going.any():
-                    break
-                idx, p = idx[going], _take(p, going)
-                config, new, scale, previous = (tuple(x[going] for x in v) for v in (config, new, scale, previous))
-            previous, scale = scale, eq.next_scale(eq.ARRAY, iteration, previous, scale, new)
-        return iterations, tuple(w_out), tuple(scale_out), tuple(config_out), tuple(failure)
-
-    def _flanging_batch(self, p: eq.Problem, sums: tuple, first: tuple):
-        """:meth:`_flanging_one` for a batch: each problem tries its configuration ``first``, then the others in
-        order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
-        found."""
-        c = self.constants
-        equations = eq.wheelset_equations(c, p, sums)
-        w = eq.solve_wheelsets(c, equations, *first)
-        ok = eq.consistent(eq.ARRAY, c, w[0], w[2], *first)
-        if ok.all():
-            return w, first, ok
-        w, config = [x.copy() for x in w], [x.copy() for x in first]
-        rest = np.flatnonzero(~ok)
-        sub = tuple(x[rest] for x in equations)
-        open_ = np.ones(rest.size, dtype=bool)
-        for k1, k2 in eq.FLANGE_ORDER:
-            trial = open_ & ((first[0][rest] != k1) | (first[1][rest] != k2))
-            if not trial.any():
+    def _results(self, batch: CurvingBatch, wind: float, buff: float, adhesion_limit: str) \
+            -> list[CurvingResult | ConvergenceError]:
+        """The problems of a batch as :class:`CurvingResult` (or the error of an unsolved one)."""
+        columns = {name: getattr(batch, name).tolist() for name in (
+            "radius_m", "superelevation_m", "speed_m_per_s", "unbalance_m", "displacements", "flange_contact",
+            "lateral_creep_n", "longitudinal_creep_n", "flange_n", "gravitational_n", "vertical_n", "creep_scale",
+            "f11_n", "f22_n", "f23_nm", "suspension_forces", "residual_relative", "iterations")}
+        out: list[CurvingResult | ConvergenceError] = []
+        for k, (failure, loads) in enumerate(zip(batch.failure, batch.loads, strict=True)):
+            if failure is not None:
+                out.append(ConvergenceError(failure))
                 continue
-            wk = eq.solve_wheelsets(c, sub, k1, k2)
-            good = trial & eq.consistent(eq.ARRAY, c, wk[0], wk[2], k1, k2)
-            rows = rest[good]
-            for out, value in zip(w, wk, strict=True):
-                out[rows] = value[good]
-            config[0][rows], config[1][rows] = k1, k2
-            ok[rows] = True
-            open_ &= ~good
-            if not open_.any():
-                break
-        return tuple(w), tuple(config), ok
-
-    def _result(self, batch: CurvingBatch, k: int, wind: float, buff: float, adhesion_limit: str) -> CurvingResult:
-        """Problem ``k`` of a batch as a :class:`CurvingResult`."""
-        q, config, scale = batch.displacements[k], batch.flange_contact[k], batch.creep_scale[k]
-        loads = batch.loads[k]
-        return CurvingResult(
-            radius_m=float(batch.radius_m[k]), superelevation_m=float(batch.superelevation_m[k]),
-            speed_m_per_s=float(batch.speed_m_per_s[k]), unbalance_m=float(batch.unbalance_m[k]),
-            leading=self.leading, wind_pressure_pa=wind, buff_force_n=buff, displacements=tuple(q.tolist()),
-            angle_of_attack_rad=(float(-q[PSI1]), float(-q[PSI2])), flange_contact=(int(config[0]), int(config[1])),
-            loads=loads, static_wheel_load_n=batch.static_wheel_load_n,
-            lateral_creep_n=tuple(batch.lateral_creep_n[k].tolist()),
-            longitudinal_creep_n=tuple(batch.longitudinal_creep_n[k].tolist()),
-            flange_n=tuple(batch.flange_n[k].tolist()), gravitational_n=tuple(batch.gravitational_n[k].tolist()),
-            vertical_n=tuple(batch.vertical_n[k].tolist()), creep_scale=tuple(scale.tolist()),
-            f11_n=tuple(batch.f11_n[k].tolist()), f22_n=tuple(batch.f22_n[k].tolist()),
-            f23_nm=tuple(batch.f23_nm[k].tolist()), suspension_forces=tuple(batch.suspension_forces[k].tolist()),
-            residual_relative=float(batch.residual_relative[k]), iterations=int(batch.iterations[k]),
-            adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale.tolist()),
-        )
+            row = {name: values[k] for name, values in columns.items()}
+            q, config, scale = row["displacements"], row["flange_contact"], row["creep_scale"]
+            out.append(CurvingResult(
+                radius_m=row["radius_m"], superelevation_m=row["superelevation_m"],
+                speed_m_per_s=row["speed_m_per_s"], unbalance_m=row["unbalance_m"], leading=self.leading,
+                wind_pressure_pa=wind, buff_force_n=buff, displacements=tuple(q),
+                angle_of_attack_rad=(-q[PSI1], -q[PSI2]), flange_contact=(config[0], config[1]), loads=loads,
+                static_wheel_load_n=batch.static_wheel_load_n, lateral_creep_n=tuple(row["lateral_creep_n"]),
+                longitudinal_creep_n=tuple(row["longitudinal_creep_n"]), flange_n=tuple(row["flange_n"]),
+                gravitational_n=tuple(row["gravitational_n"]), vertical_n=tuple(row["vertical_n"]),
+                creep_scale=tuple(scale), f11_n=tuple(row["f11_n"]), f22_n=tuple(row["f22_n"]),
+                f23_nm=tuple(row["f23_nm"]), suspension_forces=tuple(row["suspension_forces"]),
+                residual_relative=row["residual_relative"], iterations=row["iterations"],
+                adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale)))
+        return out
 
 
 def _stacked(results: list[CurvingResult]) -> CurvingBatch:
@@ -1079,7 +1156,14 @@ def solve_models(models, radii_m, superelevations_m, speeds_m_per_s, *, wind_pre
     ----------
     Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
     """
-    return [m.solve_many(radii_m, superelevations_m, speeds_m_per_s, wind_pressure_pa=wind_pressure_pa,
-                         buff_force_n=buff_force_n, active_roll_rad=active_roll_rad, yaw_torque_nm=yaw_torque_nm,
-                         adhesion_limit=adhesion_limit, gravitational_stiffness=gravitational_stiffness)
-            for m in models]
+    _check_adhesion_limit(adhesion_limit)
+    radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
+    options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
+                   yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
+                   gravitational_stiffness=gravitational_stiffness)
+    models = list(models)
+    if len(models) * radii.size <= SCALAR_BATCH_SIZE:
+        problems = list(zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
+        return [[m._solve_or_error(r, e, v, options) for r, e, v in problems] for m in models]
+    return [m._results(batch, wind_pressure_pa, buff_force_n, adhesion_limit)
+            for m, batch in zip(models, _solve_columns(models, radii, cants, speeds, **options), strict=True)]

@@ -153,3 +153,57 @@ def test_a_small_batch_solved_point_by_point_equals_the_columns(coach, monkeypat
     failing = model.solve_batch([1e12, RADII[4]], [0.0, 4 * INCH_M], [0.0, 30.0])
     assert failing.failure[0] is None and "did not settle in 1 steps" in failing.failure[1]
     assert np.isfinite(failing.displacements).all()
+
+
+def test_the_trucks_of_several_vehicles_in_one_batch_equal_their_point_solutions(coach, tilting_coach, monkeypatch):
+    """Issue 18: ``solve_models`` solves the trucks of several vehicles (each with its own constants) on the same
+    numpy columns; every problem equals its single solution on floats bit for bit (iterations, flanging, every
+    output), and a problem that fails is reported with the single solution's reason while the others solve."""
+    import ipeep.curving.truck as truck
+    from ipeep.curving.truck import solve_models
+
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 0)
+    vehicles = [coach, tilting_coach, _bundled_vehicle("metroliner"), _bundled_vehicle("lrc")]
+    models = [TruckModel(curving_params_from_model(v), leading=leading) for v in vehicles for leading in (True, False)]
+    radii = [degree_of_curve_to_radius(math.radians(d)) for d in (0.5, 4.0, 4.0, 12.0, 8.0)]
+    cants, speeds = [0.0, 5 * INCH_M, 2 * INCH_M, 5 * INCH_M, 0.0], [50.0, 25.0, 42.0, 30.0, 0.0]
+    out = solve_models(models, radii, cants, speeds, wind_pressure_pa=WIND_PRESSURE_PA, buff_force_n=2e5)
+    contacts, steps = set(), set()
+    for model, results in zip(models, out, strict=True):
+        for got, r, e, v in zip(results, radii, cants, speeds, strict=True):
+            one = model.solve(r, e, v, wind_pressure_pa=WIND_PRESSURE_PA, buff_force_n=2e5)
+            assert got.to_dict() == one.to_dict()
+            for name in _FIELDS:
+                assert np.array_equal(getattr(got, name), getattr(one, name)), name
+            contacts.add(one.flange_contact)
+            steps.add(one.iterations)
+    # the problems settle at different steps and flange differently, so the columns are compacted under way
+    assert len(contacts) >= 2 and len(steps) >= 3
+    monkeypatch.setattr(truck, "MAX_ADHESION_ITERATIONS", 1)
+    failing = solve_models(models[:3], [1e12, RADII[4]], [0.0, 4 * INCH_M], [0.0, 30.0])
+    for model, (settled, unsettled) in zip(models[:3], failing, strict=True):
+        assert settled.to_dict() == model.solve(1e12, 0.0, 0.0).to_dict()
+        with pytest.raises(ConvergenceError) as exc:
+            model.solve(RADII[4], 4 * INCH_M, 30.0)
+        assert isinstance(unsettled, ConvergenceError) and str(unsettled) == str(exc.value)
+
+
+def test_assess_vehicles_equals_assess_curving_vehicle_by_vehicle_and_curve_by_curve(coach, tilting_coach,
+                                                                                   monkeypatch):
+    """The review's batch of every vehicle of a trainset on its critical curves (``assess_vehicles``, trucks on
+    numpy columns, criteria and today's limits as columns) equals each assessment made alone."""
+    import ipeep.curving.truck as truck
+    from ipeep.curving import assess_vehicles
+
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 0)
+    vehicles = [coach, tilting_coach, _bundled_vehicle("tgv-pse")]
+    radii = [degree_of_curve_to_radius(math.radians(d)) for d in (1.0, 4.0, 8.0)]
+    cants, speeds, spirals = [4 * INCH_M, 6 * INCH_M, 2 * INCH_M], [45.0, 30.0, 20.0], [120.0, None, 60.0]
+    out = assess_vehicles(vehicles, radii, cants, speeds, transitions_m=spirals, buff_force_n=-1e5, load_factor=1.0)
+    for vehicle, row in zip(vehicles, out, strict=True):
+        for a, r, e, v, s in zip(row, radii, cants, speeds, spirals, strict=True):
+            alone = assess_curving(vehicle, r, e, v, transition_m=s, buff_force_n=-1e5, load_factor=1.0)
+            assert a.to_dict() == alone.to_dict()
+    # the vehicles differ in what governs and in how many adhesion steps their trucks take
+    assert {a.governing.name for row in out for a in row} == {"load_ratio", "nadal"}
+    assert {r.iterations for row in out for a in row for r in a.results} == {1, 6, 7}
