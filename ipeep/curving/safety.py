@@ -32,7 +32,15 @@ import numpy as np
 
 from ipeep.curving.contact import nadal_limit
 from ipeep.curving.params import curving_params_from_model
-from ipeep.curving.truck import WIND_PRESSURE_PA, CurvingResult, TruckModel, TruckParams, truck_model
+from ipeep.curving.truck import (
+    WIND_PRESSURE_PA,
+    CurvingResult,
+    TruckModel,
+    TruckParams,
+    _columns,
+    _solved,
+    truck_model,
+)
 from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
@@ -226,22 +234,20 @@ def evaluate_criteria(results: tuple[CurvingResult, ...], params: TruckParams, *
     """
     n0 = results[0].static_wheel_load_n
     limits = _limits(params, n0, np.array([float(results[0].radius_m)]), rail=rail, ties=ties)
-    return _criteria_of([[r] for r in results], limits, np.array([n0], dtype=float))[0]
+    lateral = np.array([[r.lateral_n] for r in results], dtype=float)
+    vertical = np.array([[r.vertical_n] for r in results], dtype=float)
+    c = _criteria_columns(lateral, vertical, np.array([n0], dtype=float), limits)
+    return _criteria_of(c, ["leading" if r.leading else "trailing" for r in results], [0])[0]
 
 
-def _criteria_of(trucks: list[list[CurvingResult]], limits: np.ndarray, static: np.ndarray) \
-        -> list[tuple[Criterion, ...]]:
-    """The :class:`Criterion` tuples of many problems from one :func:`_criteria_columns` call: ``trucks[t][k]`` is
-    truck ``t`` solved on problem ``k``, ``limits`` and ``static`` the columns of :func:`_limits`."""
-    lateral = np.array([[r.lateral_n for r in truck] for truck in trucks])
-    vertical = np.array([[r.vertical_n for r in truck] for truck in trucks])
-    c = _criteria_columns(lateral, vertical, static, limits)
-    names = ["leading" if truck[0].leading else "trailing" for truck in trucks]
-    value, limit, use = c.value.tolist(), c.limit.tolist(), c.utilisation.tolist()
-    truck, where = c.truck.tolist(), c.where.tolist()
+def _criteria_of(c: CriteriaArrays, trucks: list[str], columns: list[int]) -> list[tuple[Criterion, ...]]:
+    """The :class:`Criterion` tuples of the problems ``columns`` of :func:`_criteria_columns`'s arrays, ``trucks``
+    naming the trucks ("leading", "trailing") in their order."""
+    value, limit, use = (x[:, columns].tolist() for x in (c.value, c.limit, c.utilisation))
+    truck, where = c.truck[:, columns].tolist(), c.where[:, columns].tolist()
     places = [_SIDE_NAMES if name == "truck_side_l_over_v" else _WHEEL_NAMES for name in CRITERIA]
-    return [tuple(Criterion(name, value[i][k], limit[i][k], use[i][k], names[truck[i][k]], places[i][where[i][k]])
-                  for i, name in enumerate(CRITERIA)) for k in range(len(trucks[0]))]
+    return [tuple(Criterion(name, value[i][k], limit[i][k], use[i][k], trucks[truck[i][k]], places[i][where[i][k]])
+                  for i, name in enumerate(CRITERIA)) for k in range(len(columns))]
 
 
 @dataclass(frozen=True)
@@ -275,11 +281,12 @@ def _worst(values: np.ndarray, largest: bool) -> tuple[np.ndarray, np.ndarray, n
     return best[truck, cols], truck, within[truck, cols]
 
 
-def _limits(params: TruckParams, static_wheel_load_n: float, radii: np.ndarray, *, rail: str, ties: str) \
-        -> np.ndarray:
-    """The limits of :data:`CRITERIA` at each problem's radius, ``(len(CRITERIA), n)`` (see :func:`criteria_arrays`)."""
+def _limits(params: TruckParams, static_wheel_load_n: float, radii: np.ndarray, *, rail: str, ties: str,
+            unique: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """The limits of :data:`CRITERIA` at each problem's radius, ``(len(CRITERIA), n)`` (see :func:`criteria_arrays`);
+    ``unique`` the radii's ``np.unique(radii, return_inverse=True)`` when known."""
     n = radii.size
-    unique, inverse = np.unique(radii, return_inverse=True)
+    unique, inverse = np.unique(radii, return_inverse=True) if unique is None else unique
     shift = np.array([track_shift_limit_n(2.0 * static_wheel_load_n, r, rail=rail, ties=ties) for r in unique])
     return np.array([np.full(n, LOAD_RATIO_LIMIT), np.full(n, WHEEL_L_OVER_V_LIMIT),
                      np.full(n, nadal_limit(params.flange_angle_rad, params.friction_coefficient)),
@@ -490,8 +497,62 @@ def assess_vehicles(vehicles, radii_m, superelevations_m, speeds_m_per_s, *,
     ----------
     Report sec. 2.5 and App. C.
     """
+    built = _assess(vehicles, radii_m, superelevations_m, speeds_m_per_s, None, rail=rail, ties=ties, wind=wind,
+                    wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
+                    corridor=corridor, load_factor=load_factor, models=models, transitions_m=transitions_m)
+    out: list[list[SafetyAssessment]] = [[] for _ in (vehicles if models is None else models)]
+    for j, assessment in built:
+        out[j].append(assessment)
+    return out
+
+
+def governing_assessments(vehicles, radii_m, superelevations_m, speeds_m_per_s, *,
+                          rail: Literal["cwr", "bolted"] = "cwr", ties: Literal["new", "compacted"] = "compacted",
+                          wind: bool = True, wind_pressure_pa: float = WIND_PRESSURE_PA, buff_force_n: float = 0.0,
+                          active_roll_rad: float | None = None, corridor: Corridor | None = None,
+                          load_factor: float = 0.0, transitions_m=None) -> list[tuple[int, SafetyAssessment]]:
+    """On each curve and speed, the vehicle closest to a limit and its assessment (the review's curving step).
+
+    The vehicle kept on problem ``k`` is the one of largest governing utilisation,
+    :math:`\\arg\\max_j \\max_i u_{i}(j, k)` (the first on a tie); its assessment is the one
+    :func:`assess_vehicles` gives, bit for bit, and only the kept assessments are built.
+
+    Parameters
+    ----------
+    vehicles : sequence of Vehicle or TruckParams
+        The vehicles (each with a ``suspension`` block) or their curving parameters.
+    radii_m, superelevations_m, speeds_m_per_s : sequence of float
+        Curve radius [m], superelevation [m] and speed [m/s] of each problem (equal lengths).
+    transitions_m, rail, ties, wind, wind_pressure_pa, buff_force_n, active_roll_rad, corridor, load_factor
+        As for :func:`assess_curves`.
+
+    Returns
+    -------
+    list of (int, SafetyAssessment)
+        For each problem, the index of the governing vehicle in ``vehicles`` and its assessment.
+
+    Raises
+    ------
+    ConvergenceError
+        A problem has no solution for some vehicle (the first vehicle's first such problem's reason).
+
+    References
+    ----------
+    Report sec. 2.5 (criteria a-d) and App. C.
+    """
+    return _assess(vehicles, radii_m, superelevations_m, speeds_m_per_s, "governing", rail=rail, ties=ties,
+                   wind=wind, wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n,
+                   active_roll_rad=active_roll_rad, corridor=corridor, load_factor=load_factor, models=None,
+                   transitions_m=transitions_m)
+
+
+def _assess(vehicles, radii_m, superelevations_m, speeds_m_per_s, keep: str | None, *, rail: str, ties: str,
+            wind: bool, wind_pressure_pa: float, buff_force_n: float, active_roll_rad: float | None,
+            corridor: Corridor | None, load_factor: float, models, transitions_m) \
+        -> list[tuple[int, SafetyAssessment]]:
+    """The assessments of :func:`assess_vehicles` as ``(vehicle index, assessment)``, vehicle after vehicle
+    (``keep`` None), or only each problem's governing vehicle's (``keep`` "governing")."""
     from ipeep.curving.modern import checks_of, curve_transition_comfort, modern_columns
-    from ipeep.curving.truck import solve_models
 
     if models is None:
         params = [_params(v, corridor, load_factor) for v in vehicles]
@@ -499,38 +560,66 @@ def assess_vehicles(vehicles, radii_m, superelevations_m, speeds_m_per_s, *,
     else:
         params = [pair[0].params for pair in models]
     pressure = wind_pressure_pa if wind else 0.0
-    radii = [float(r) for r in radii_m]
-    solved = solve_models([m for pair in models for m in pair], radii, superelevations_m, speeds_m_per_s,
-                          wind_pressure_pa=pressure, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
-    n = len(radii)
+    options = dict(wind_pressure_pa=pressure, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
+                   yaw_torque_nm=0.0, adhesion_limit="both", gravitational_stiffness=True)
+    radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
+    trucks = [m for pair in models for m in pair]
+    solved = _solved(trucks, radii, cants, speeds, options)
+    n = radii.size
     limits, static = [], []
+    unique = np.unique(radii, return_inverse=True)
     for j, p in enumerate(params):
-        for results in zip(solved[2 * j], solved[2 * j + 1], strict=True):
-            for r in results:
-                if isinstance(r, ConvergenceError):
-                    raise r
-        n0 = solved[2 * j][0].static_wheel_load_n
-        limits.append(_limits(p, n0, np.array(radii, dtype=float), rail=rail, ties=ties))
-        static.append(np.full(n, n0))
-    trucks = [[r for j in range(len(params)) for r in solved[2 * j + t]] for t in (0, 1)]
+        front, rear = solved[2 * j][0], solved[2 * j + 1][0]
+        for k in range(n):
+            for batch in (front, rear):
+                if batch.failure[k] is not None:
+                    raise ConvergenceError(batch.failure[k])
+        limits.append(_limits(p, front.static_wheel_load_n, radii, rail=rail, ties=ties, unique=unique))
+        static.append(np.full(n, front.static_wheel_load_n))
     static_column = np.concatenate(static)
-    criteria = _criteria_of(trucks, np.concatenate(limits, axis=1), static_column)
-    vertical = np.array([[r.vertical_n for r in truck] for truck in trucks], dtype=float)
-    lateral = np.array([[r.lateral_n for r in truck] for truck in trucks], dtype=float)
-    modern = modern_columns(vertical, lateral, static_column).T.tolist()
+    lateral = np.array([np.concatenate([solved[2 * j + t][0].lateral_n for j in range(len(params))])
+                        for t in (0, 1)]).reshape(2, len(params) * n, 4)
+    vertical = np.array([np.concatenate([solved[2 * j + t][0].vertical_n for j in range(len(params))])
+                         for t in (0, 1)]).reshape(2, len(params) * n, 4)
+    c = _criteria_columns(lateral, vertical, static_column, np.concatenate(limits, axis=1))
+    if keep is None:
+        chosen = [(j, k) for j in range(len(params)) for k in range(n)]
+    else:
+        governing = c.utilisation.max(axis=0).reshape(len(params), n)
+        chosen = [(j, k) for k, j in enumerate(governing.argmax(axis=0).tolist())]
+    columns = [j * n + k for j, k in chosen]
+    criteria = _criteria_of(c, ["leading", "trailing"], columns)
+    modern = modern_columns(vertical[:, columns], lateral[:, columns], static_column[columns]).T.tolist()
+    kept = _results_at(trucks, solved, chosen, options)
     transitions = [None] * n if transitions_m is None else list(transitions_m)
     out = []
-    for j, p in enumerate(params):
-        assessed = []
-        for k, (radius, cant, speed, transition) in enumerate(zip(radii_m, superelevations_m, speeds_m_per_s,
-                                                                  transitions, strict=True)):
-            results = (solved[2 * j][k], solved[2 * j + 1][k])
-            unbalance = results[0].unbalance_m
-            assessed.append(SafetyAssessment(
-                radius_m=radius, superelevation_m=cant, speed_m_per_s=speed, unbalance_m=unbalance, rail=rail,
-                ties=ties, wind=wind, criteria=criteria[j * n + k], results=results,
-                modern=checks_of(p, results[0].static_wheel_load_n, unbalance, modern[j * n + k]),
-                comfort_on_curve=None if transition is None or not speed > 0 else curve_transition_comfort(
-                    p, radius, cant, speed, transition, active_roll_rad=active_roll_rad)))
-        out.append(assessed)
+    for i, (j, k) in enumerate(chosen):
+        results = (kept[2 * j, k], kept[2 * j + 1, k])
+        radius, cant, speed, transition = radii_m[k], superelevations_m[k], speeds_m_per_s[k], transitions[k]
+        unbalance = results[0].unbalance_m
+        p = params[j]
+        out.append((j, SafetyAssessment(
+            radius_m=radius, superelevation_m=cant, speed_m_per_s=speed, unbalance_m=unbalance, rail=rail,
+            ties=ties, wind=wind, criteria=criteria[i], results=results,
+            modern=checks_of(p, results[0].static_wheel_load_n, unbalance, modern[i]),
+            comfort_on_curve=None if transition is None or not speed > 0 else curve_transition_comfort(
+                p, radius, cant, speed, transition, active_roll_rad=active_roll_rad))))
+    return out
+
+
+def _results_at(trucks: list[TruckModel], solved: list[tuple], chosen: list[tuple[int, int]], options: dict) \
+        -> dict[tuple[int, int], CurvingResult]:
+    """The results ``{(truck, problem): result}`` of both trucks of each chosen ``(vehicle, problem)``, from the
+    ``(batch, results)`` of :func:`~ipeep.curving.truck._solved` (built from a batch's arrays only where kept)."""
+    rows: dict[int, list[int]] = {}
+    for j, k in chosen:
+        for t in (2 * j, 2 * j + 1):
+            rows.setdefault(t, []).append(k)
+    out = {}
+    for t, ks in rows.items():
+        batch, results = solved[t]
+        if results is None:
+            results = dict(zip(ks, trucks[t]._results(batch, options["wind_pressure_pa"], options["buff_force_n"],
+                                                      options["adhesion_limit"], rows=ks), strict=True))
+        out.update({(t, k): results[k] for k in ks})
     return out

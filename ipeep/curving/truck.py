@@ -41,7 +41,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from itertools import count
 from typing import Any, Literal
 
@@ -622,6 +622,14 @@ def _take(p: eq.Problem, index: np.ndarray) -> eq.Problem:
     return eq.Problem(*(tuple(x[index] for x in v) if isinstance(v, tuple) else v[index] for v in p))
 
 
+def _shape(v: Any) -> Any:
+    return tuple(_shape(x) for x in v) if isinstance(v, tuple) else None
+
+
+def _flat(v: Any) -> list:
+    return [y for x in v for y in _flat(x)] if isinstance(v, tuple) else [v]
+
+
 class _BatchConstants:
     """The constants of a batch: one model's own :class:`~ipeep.curving.equilibrium.Constants` (floats, the same
     for every problem), or those of several models with one column per problem, every float a row of one 2-D
@@ -638,16 +646,9 @@ class _BatchConstants:
         if len(models) == 1:
             return cls(models[0].constants)
         cs = [m.constants for m in models]
-
-        def shape(v):
-            return tuple(shape(x) for x in v) if isinstance(v, tuple) else None
-
-        def flat(v):
-            return [y for x in v for y in flat(x)] if isinstance(v, tuple) else [v]
-
-        shapes = tuple((name, shape(getattr(cs[0], name))) for name in eq.Constants._fields if name != "rows")
-        table = np.array([[x for name, _ in shapes for x in flat(getattr(c, name))] for c in cs], dtype=float)
+        table = np.array([m.constant_row for m in models], dtype=float)
         rows = tuple(tuple(sorted({j for c in cs for j in c.rows[i]})) for i in range(len(cs[0].rows)))
+        shapes = tuple((name, _shape(getattr(cs[0], name))) for name in eq.Constants._fields if name != "rows")
         return cls._from_table(np.repeat(table, n, axis=0).T.copy(), rows, shapes)
 
     @classmethod
@@ -696,7 +697,8 @@ def _solve_columns(models: list[TruckModel], radii: np.ndarray, cants: np.ndarra
     arrays = dict(
         radius_m=all_radii, superelevation_m=all_cants, speed_m_per_s=all_speeds, unbalance_m=unbalance,
         displacements=np.column_stack(out.displacements), flange_contact=np.column_stack(config),
-        lateral_creep_n=np.column_stack(out.lateral_creep), longitudinal_creep_n=np.column_stack(out.longitudinal_creep),
+        lateral_creep_n=np.column_stack(out.lateral_creep),
+        longitudinal_creep_n=np.column_stack(out.longitudinal_creep),
         flange_n=np.column_stack(out.flange), gravitational_n=np.column_stack(out.gravitational), vertical_n=normal,
         creep_scale=np.column_stack(scale), f11_n=np.column_stack(out.f11), f22_n=np.column_stack(out.f22),
         f23_nm=np.column_stack(problem.f23), suspension_forces=np.column_stack(out.suspension_forces),
@@ -800,6 +802,12 @@ class TruckModel:
         patch = self.nominal_patch
         self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,
                                       patch.f22_n, patch.f23_nm, nominal)
+
+    @cached_property
+    def constant_row(self) -> list[float]:
+        """The floats of :attr:`constants` (all but the suspension rows) in field order, for a batch of several
+        models (:class:`_BatchConstants`)."""
+        return [x for name in eq.Constants._fields if name != "rows" for x in _flat(getattr(self.constants, name))]
 
     def creep_coefficients(self, wheel_loads_n: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Reduced Kalker coefficients (f11, f22, f23) at each wheel load; zero for an unloaded wheel.
@@ -948,27 +956,24 @@ class TruckModel:
         options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
                        yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
                        gravitational_stiffness=gravitational_stiffness)
-        if radii.size <= SCALAR_BATCH_SIZE:
-            solved = [self._solve_or_error(r, e, v, options)
-                      for r, e, v in zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True)]
-            # an unsolved problem's last iterate is not kept by :meth:`solve`: then the columns give the batch
-            if not any(isinstance(s, ConvergenceError) for s in solved):
-                return _stacked(solved)
-        return self._solve_columns(radii, cants, speeds, **options)
+        return _solved([self], radii, cants, speeds, options)[0][0]
 
     def _solve_columns(self, radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, **options) -> CurvingBatch:
         """:meth:`solve_batch` on numpy columns, one entry per problem."""
         return _solve_columns([self], radii, cants, speeds, **options)[0]
 
-    def _results(self, batch: CurvingBatch, wind: float, buff: float, adhesion_limit: str) \
-            -> list[CurvingResult | ConvergenceError]:
-        """The problems of a batch as :class:`CurvingResult` (or the error of an unsolved one)."""
-        columns = {name: getattr(batch, name).tolist() for name in (
+    def _results(self, batch: CurvingBatch, wind: float, buff: float, adhesion_limit: str,
+                 rows: list[int] | None = None) -> list[CurvingResult | ConvergenceError]:
+        """The problems of a batch (or its problems ``rows``) as :class:`CurvingResult` (or the error of an
+        unsolved one)."""
+        rows = list(range(len(batch.failure))) if rows is None else rows
+        columns = {name: getattr(batch, name)[rows].tolist() for name in (
             "radius_m", "superelevation_m", "speed_m_per_s", "unbalance_m", "displacements", "flange_contact",
             "lateral_creep_n", "longitudinal_creep_n", "flange_n", "gravitational_n", "vertical_n", "creep_scale",
             "f11_n", "f22_n", "f23_nm", "suspension_forces", "residual_relative", "iterations")}
         out: list[CurvingResult | ConvergenceError] = []
-        for k, (failure, loads) in enumerate(zip(batch.failure, batch.loads, strict=True)):
+        for k, row_index in enumerate(rows):
+            failure, loads = batch.failure[row_index], batch.loads[row_index]
             if failure is not None:
                 out.append(ConvergenceError(failure))
                 continue
@@ -1162,8 +1167,26 @@ def solve_models(models, radii_m, superelevations_m, speeds_m_per_s, *, wind_pre
                    yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
                    gravitational_stiffness=gravitational_stiffness)
     models = list(models)
+    return [m._results(batch, wind_pressure_pa, buff_force_n, adhesion_limit) if results is None else results
+            for m, (batch, results) in zip(models, _solved(models, radii, cants, speeds, options), strict=True)]
+
+
+def _solved(models: list[TruckModel], radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, options: dict) \
+        -> list[tuple[CurvingBatch, list[CurvingResult] | None]]:
+    """Each model's :class:`CurvingBatch` of the problems, with its results where they were solved one at a time.
+
+    Up to :data:`SCALAR_BATCH_SIZE` problems in all are solved one at a time on floats; otherwise, or for a model
+    with an unsolved problem (whose last iterate only the columns keep), all the models' problems are solved
+    together on numpy columns (:func:`_solve_columns`).
+    """
     if len(models) * radii.size <= SCALAR_BATCH_SIZE:
         problems = list(zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
-        return [[m._solve_or_error(r, e, v, options) for r, e, v in problems] for m in models]
-    return [m._results(batch, wind_pressure_pa, buff_force_n, adhesion_limit)
-            for m, batch in zip(models, _solve_columns(models, radii, cants, speeds, **options), strict=True)]
+        out = []
+        for m in models:
+            solved = [m._solve_or_error(r, e, v, options) for r, e, v in problems]
+            if any(isinstance(x, ConvergenceError) for x in solved):
+                out.append((_solve_columns([m], radii, cants, speeds, **options)[0], None))
+            else:
+                out.append((_stacked(solved), solved))
+        return out
+    return [(batch, None) for batch in _solve_columns(models, radii, cants, speeds, **options)]

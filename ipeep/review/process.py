@@ -273,7 +273,7 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     """Curving safety of every vehicle type with truck data on the curves run at the highest unbalance; each
     curve keeps the vehicle closest to a limit."""
     from ipeep.curves import unbalance_at_speed
-    from ipeep.curving import assess_vehicles
+    from ipeep.curving import governing_assessments
 
     vehicles = list({v.name: v for v in train.reviewed.vehicles if v.suspension is not None}.values())
     without = list({v.name: v for v in train.reviewed.vehicles if v.suspension is None})
@@ -288,23 +288,23 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     run = train.objects["run"]
     gauge = ctx.corridor.effective_gauge
     load_factor = run.summary["load_factor"]
-    rows = []
-    for i, curve in enumerate(ctx.corridor.curves):
-        speed = running_speed_in(run, curve.start, curve.end)
-        unbalance = float(unbalance_at_speed(curve.radius_m, curve.superelevation, speed, gauge))
-        rows.append((unbalance, i, curve, speed))
+    curves = ctx.corridor.curves
+    speeds = [running_speed_in(run, curve.start, curve.end) for curve in curves]
+    unbalances = unbalance_at_speed(np.array([c.radius_m for c in curves]),
+                                    np.array([c.superelevation for c in curves]), np.array(speeds), gauge).tolist()
+    rows = [(u, i, c, v) for i, (u, c, v) in enumerate(zip(unbalances, curves, speeds, strict=True))]
     rows.sort(key=lambda r: -r[0])
     critical = rows[:CRITICAL_CURVES]
-    # each vehicle's trucks solved on all the critical curves in one batch
-    per_vehicle = assess_vehicles(vehicles, [c.radius_m for _, _, c, _ in critical],
-                                  [c.superelevation for _, _, c, _ in critical], [s for *_, s in critical],
-                                  rail=ctx.corridor.rail, ties=ctx.corridor.ties, corridor=ctx.corridor,
-                                  load_factor=load_factor,
-                                  transitions_m=[min(c.spiral_in, c.spiral_out) or None for _, _, c, _ in critical])
+    # every vehicle's trucks solved on all the critical curves in one batch; each curve keeps the vehicle of
+    # largest governing utilisation (the first on a tie)
+    governing = governing_assessments(vehicles, [c.radius_m for _, _, c, _ in critical],
+                                      [c.superelevation for _, _, c, _ in critical], [s for *_, s in critical],
+                                      rail=ctx.corridor.rail, ties=ctx.corridor.ties, corridor=ctx.corridor,
+                                      load_factor=load_factor,
+                                      transitions_m=[min(c.spiral_in, c.spiral_out) or None for _, _, c, _ in critical])
     assessed = []
-    for k, (unbalance, i, curve, speed) in enumerate(critical):
-        vehicle, result = max(((v, results[k]) for v, results in zip(vehicles, per_vehicle, strict=True)),
-                              key=lambda pair: pair[1].governing.utilisation)
+    for (unbalance, i, curve, speed), (j, result) in zip(critical, governing, strict=True):
+        vehicle = vehicles[j]
         assessed.append({"curve_index": i, "curve_name": curve.name or f"curve {i + 1}", "vehicle": vehicle.name,
                          "start_m": curve.start, "radius_m": curve.radius_m,
                          "superelevation_m": curve.superelevation, "speed_m_per_s": speed,

@@ -207,3 +207,20 @@ def test_assess_vehicles_equals_assess_curving_vehicle_by_vehicle_and_curve_by_c
     # the vehicles differ in what governs and in how many adhesion steps their trucks take
     assert {a.governing.name for row in out for a in row} == {"load_ratio", "nadal"}
     assert {r.iterations for row in out for a in row for r in a.results} == {1, 6, 7}
+
+
+def test_governing_assessments_keep_the_vehicle_closest_to_a_limit_as_assessed_alone(coach, tilting_coach):
+    """The review's curving step: on each curve the vehicle of largest governing utilisation (the first on a tie),
+    with the assessment ``assess_vehicles`` gives it (only the kept assessments are built)."""
+    from ipeep.curving import assess_vehicles, governing_assessments
+
+    vehicles = [tilting_coach, coach, _bundled_vehicle("lrc"), coach]  # the repeated coach ties with the second
+    radii = [degree_of_curve_to_radius(math.radians(d)) for d in (1.0, 4.0, 8.0, 2.0)]
+    cants, speeds = [4 * INCH_M, 6 * INCH_M, 2 * INCH_M, 0.0], [45.0, 30.0, 20.0, 40.0]
+    spirals = [120.0, None, 60.0, 90.0]
+    every = assess_vehicles(vehicles, radii, cants, speeds, transitions_m=spirals)
+    kept = governing_assessments(vehicles, radii, cants, speeds, transitions_m=spirals)
+    for k, (j, assessment) in enumerate(kept):
+        want = max(range(len(vehicles)), key=lambda i: every[i][k].governing.utilisation)
+        assert j == want and assessment.to_dict() == every[want][k].to_dict()
+    assert [j for j, _ in kept] == [1, 1, 1, 1]  # the coach governs, and its copy never wins the tie
