@@ -1,12 +1,15 @@
 """Speed of the steady-state curving model (issue 17, target 5): one truck solution <= 0.2 ms, the 50 x 50
-safety map <= 0.2 s.
+safety map <= 0.2 s; and (issue 18) the review's curving step on the bundled NEC study's four trainsets <= 40 ms
+CPU in all, warm (about 0.33 s CPU per uncertainty draw in total is the budget of 1,000 draws in 3 minutes).
 
 Run as ``python benchmarks/curving_speed.py [--repeat N]``. The first line is the single-point figure against the
 target: the CPU time of one ``solve_truck`` call (model built, the public entry point), best of N, beside
 ``uptime``. The vehicle is the Amfleet-like test coach of
 tests/curving/conftest.py (estimates); the map spans 0.5-10 deg of curve and 0-12 in of unbalance at 4 in
 superelevation, both trucks solved at every point with the 15-psf wind; the five-curve assessment is the batch the
-review (and each uncertainty draw) runs per vehicle. Every figure is the best of
+review (and each uncertainty draw) runs per vehicle. The review's step (``ipeep.review.process.step_curving``) is
+timed per trainset of the bundled NEC study, warm (truck models cached, as in the review) and as in an uncertainty
+draw (every vehicle's models built again: their caches cleared). Every figure is the best of
 ``--repeat`` runs, wall and CPU time, printed with the machine's load average: on a shared machine compare the
 CPU time with the target.
 """
@@ -34,6 +37,7 @@ from ipeep.units import INCH_M, MPH_M_PER_S, degree_of_curve_to_radius  # noqa: 
 
 TARGET_SOLUTION_S = 0.2e-3
 TARGET_MAP_S = 0.2
+TARGET_REVIEW_STEP_S = 40e-3
 
 
 def best_of(fn, repeat: int, inner: int = 1) -> tuple[float, float]:
@@ -46,6 +50,37 @@ def best_of(fn, repeat: int, inner: int = 1) -> tuple[float, float]:
         walls.append((time.perf_counter() - w0) / inner)
         cpus.append((time.process_time() - c0) / inner)
     return min(walls), min(cpus)
+
+
+def review_step(repeat: int) -> None:
+    """Print the CPU time of the review's curving step on each trainset of the bundled NEC study, warm and with
+    the truck models built again (an uncertainty draw), and the total against :data:`TARGET_REVIEW_STEP_S`."""
+    from ipeep.cliutil import input_path
+    from ipeep.curving import equilibrium, truck
+    from ipeep.io.study import load_study
+    from ipeep.review.process import ReviewContext, review_study, step_curving
+
+    loaded = load_study(input_path("nec", "studies"))
+    review, ctx = review_study(loaded), ReviewContext(loaded)
+
+    def cold() -> None:
+        for cache in (truck.truck_model, truck._nominal_contact, equilibrium._condensation):
+            cache.cache_clear()
+
+    rows = []
+    for train in review.trains:
+        step_curving(train, ctx)
+        warm = best_of(lambda train=train: step_curving(train, ctx), repeat, 5)[1]
+        built = min(best_of(lambda train=train: (cold(), step_curving(train, ctx)), 1, 1)[1] for _ in range(repeat))
+        vehicles = len(train.results["curving"]["vehicles"])
+        rows.append((train.name, vehicles, warm, built))
+    for name, vehicles, warm, built in rows:
+        print(f"review curving step, {name} ({vehicles} vehicle types x 5 critical curves x 2 trucks): "
+              f"{warm * 1e3:.1f} ms CPU warm, {built * 1e3:.1f} ms with the truck models built (a draw)")
+    total, total_built = sum(r[2] for r in rows), sum(r[3] for r in rows)
+    print(f"REVIEW STEP: curving on the {len(rows)} NEC trainsets {total * 1e3:.1f} ms CPU warm against the "
+          f"{TARGET_REVIEW_STEP_S * 1e3:.0f} ms target: {total / TARGET_REVIEW_STEP_S:.2f} x; "
+          f"{total_built * 1e3:.1f} ms with the models built")
 
 
 def main() -> None:
@@ -81,6 +116,7 @@ def main() -> None:
     wall, cpu = best_of(lambda: safety_map(vehicle, radii, unbalances), max(1, args.repeat // 2))
     print(f"50 x 50 safety map (both trucks, 5000 solutions, batched): {wall:.3f} s wall, {cpu:.3f} s CPU "
           f"({cpu / TARGET_MAP_S:.2f} x the 0.2 s target), {smap.unsolved} unsolved")
+    review_step(args.repeat)
     print(f"load average {os.getloadavg()[0]:.1f} at the end")
 
 
