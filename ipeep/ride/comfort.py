@@ -395,23 +395,23 @@ def acceleration_transfer(tr: VehicleTransfer, speed_m_per_s: float | np.ndarray
     Report appendix D.2 (chordal transfer, rear-truck phase shift).
     """
     p = tr.params
-    e = truck_input_factors(tr.frequency_hz, speed_m_per_s, p.truck_centres_m, p.truck_wheelbase_m)
+    e = np.moveaxis(truck_input_factors(tr.frequency_hz, speed_m_per_s, p.truck_centres_m, p.truck_wheelbase_m),
+                    -1, 0)
     rec = point_receptances(tr, [(x_m, y_m, height_m)])
-    e1 = e[..., None, :, :]
-    surface = _combine(rec.vertical, e1)[..., 0, :]
+    surface = _combine(rec.vertical[:, 0], e)
     out = {"surface": (surface, np.zeros_like(surface))}
     for c in ("alignment", "cross_level"):
-        out[c] = (rec.vertical_per_roll[0] * _combine(rec.roll[c], e), _combine(rec.lateral[c], e1)[..., 0, :])
+        out[c] = (rec.vertical_per_roll[0] * _combine(rec.roll[c], e), _combine(rec.lateral[c][:, 0], e))
     return out
 
 
 @dataclass(frozen=True)
 class PointReceptances:
     """Carbody accelerations at output points per unit track input at the front and rear truck, before the
-    chordal transfer and rear-truck phase of a speed: arrays (..., n_freq, 2) over (front, rear), complex.
+    chordal transfer and rear-truck phase of a speed: arrays (2, ..., n_freq) over (front, rear), complex.
 
-    ``vertical`` (n_point, n_freq, 2) from surface; ``roll`` {alignment, cross_level: (n_freq, 2)} the carbody
-    roll angle (the same at every point); ``lateral`` {alignment, cross_level: (n_point, n_freq, 2)} the sensed
+    ``vertical`` (2, n_point, n_freq) from surface; ``roll`` {alignment, cross_level: (2, n_freq)} the carbody
+    roll angle (the same at every point); ``lateral`` {alignment, cross_level: (2, n_point, n_freq)} the sensed
     lateral acceleration :math:`\\ddot y + g_0 \\phi_c`; ``vertical_per_roll`` (n_point, n_freq) the
     vertical acceleration per unit roll at each point's offset, :math:`-\\omega^2 y`.
     """
@@ -420,6 +420,11 @@ class PointReceptances:
     roll: dict[str, np.ndarray]
     lateral: dict[str, np.ndarray]
     vertical_per_roll: np.ndarray
+
+
+CARBODY_DOFS = {"vertical": ("bounce", "pitch", "bending"), "lateral": ("lateral", "roll", "yaw")}
+"""The DOFs a carbody point moves with (:func:`ipeep.ride.vertical.vertical_displacement_row`,
+:func:`ipeep.ride.lateral.lateral_displacement_row`); the truck and suspended-mass DOFs only act through them."""
 
 
 def point_receptances(tr: VehicleTransfer, points: Sequence[tuple[float, float, float]]) -> PointReceptances:
@@ -435,57 +440,82 @@ def point_receptances(tr: VehicleTransfer, points: Sequence[tuple[float, float, 
     ----------
     Report appendix D.2.
     """
-    p = tr.params
-    n_freq, n_point = tr.frequency_hz.size, len(points)
-    w2 = (2 * np.pi * tr.frequency_hz) ** 2
+    return _points(tr.params, tr.frequency_hz, tr.vertical_system, tr.vertical_system.dof_names,
+                   tr.vertical.transpose(1, 2, 0), LATERAL_DOFS, tr.lateral.transpose(1, 2, 0), points)
 
-    def at_points(receptance: np.ndarray, rows: list[np.ndarray]) -> np.ndarray:
-        # (n_point, n_freq, n_input): the sum over the DOFs, in numpy's own loops (a threaded BLAS call on
-        # operands this small costs more than it saves on a busy machine)
-        # (DOFs no point moves with, e.g. the trucks', are skipped: they would add zeros)
-        weights = np.array(rows)
-        out = np.zeros((n_point, n_freq, receptance.shape[2]), dtype=complex)
-        for d in np.flatnonzero(np.any(weights != 0, axis=0)):
-            out += weights[:, d, None, None] * receptance[None, :, d, :]
-        return out
 
-    vertical = at_points(tr.vertical, [vertical_displacement_row(tr.vertical_system, x, p.carbody_length_m)
-                                       for x, _, _ in points])
-    lateral = at_points(tr.lateral, [lateral_displacement_row(x, h, p) for x, _, h in points])
-    roll = tr.lateral[:, LATERAL_DOFS.index("roll"), :]
+def _carbody_points(p: RideParams, f: np.ndarray, points: Sequence[tuple[float, float, float]]) -> PointReceptances:
+    """:func:`point_receptances` of the vehicle ``p``, solving both models for the carbody DOFs only."""
+    vs, ls = vertical_system(p), lateral_system(p)
+    vertical = [d for d in vs.dof_names if d in CARBODY_DOFS["vertical"]]
+    lateral = list(CARBODY_DOFS["lateral"])
+    return _points(p, f, vs, vertical, vs.receptance(f, vertical).transpose(1, 2, 0), lateral,
+                   ls.receptance(f, lateral).transpose(1, 2, 0), points)
+
+
+def _points(p: RideParams, f: np.ndarray, vs: LinearSystem, vertical_dofs: Sequence[str], xv: np.ndarray,
+            lateral_dofs: Sequence[str], xl: np.ndarray, points: Sequence[tuple[float, float, float]]
+            ) -> PointReceptances:
+    """:func:`point_receptances` from the receptances ``xv`` (n_dof, 2, n_freq) of the vertical DOFs
+    ``vertical_dofs`` and ``xl`` (n_dof, 4, n_freq) of the lateral DOFs ``lateral_dofs``."""
+    w2 = (2 * np.pi * f) ** 2
+    names = list(vs.dof_names)
+    rows_v = np.array([vertical_displacement_row(vs, x, p.carbody_length_m) for x, _, _ in points])
+    rows_l = np.array([lateral_displacement_row(x, h, p) for x, _, h in points])
+    vertical = _at_points(rows_v[:, [names.index(d) for d in vertical_dofs]], xv)
+    lateral = _at_points(rows_l[:, [LATERAL_DOFS.index(d) for d in lateral_dofs]], xl)
+    roll = xl[list(lateral_dofs).index("roll")]
     rolls, sensed = {}, {}
-    for name, (inputs, scale) in {"alignment": ([0, 2], 1.0),
-                                  "cross_level": ([1, 3], 2 * p.half_contact_spacing_m)}.items():
-        rolls[name] = roll[:, inputs] / scale
-        sensed[name] = (-w2[:, None] * lateral[..., inputs] + p.gravity_m_per_s2 * roll[:, inputs]) / scale
-    return PointReceptances(-w2[:, None] * vertical, rolls, sensed,
+    for name, (inputs, scale) in {"alignment": (slice(0, None, 2), 1.0),
+                                  "cross_level": (slice(1, None, 2), 2 * p.half_contact_spacing_m)}.items():
+        rolls[name] = roll[inputs] / scale
+        sensed[name] = (-w2 * lateral[inputs] + p.gravity_m_per_s2 * roll[inputs, None, :]) / scale
+    return PointReceptances(-w2 * vertical, rolls, sensed,
                             -w2[None, :] * np.array([pt[1] for pt in points])[:, None])
 
 
+def _at_points(rows: np.ndarray, receptance: np.ndarray) -> np.ndarray:
+    """The displacements :math:`r^T X` of points, (n_input, n_point, n_freq), from their rows (n_point, n_dof)
+    and the receptances (n_dof, n_input, n_freq): one real matrix product over the real and imaginary parts."""
+    n_dof, n_input, n_freq = receptance.shape
+    parts = np.ascontiguousarray(receptance).view(float).reshape(n_dof, 2 * n_input * n_freq)
+    return (rows @ parts).view(complex).reshape(rows.shape[0], n_input, n_freq).transpose(1, 0, 2)
+
+
 def _combine(front_rear: np.ndarray, e: np.ndarray) -> np.ndarray:
-    """:math:`H_f E + H_r E^*`: a receptance pair (..., 2) under the truck input factors ``e`` (..., 2)."""
-    return front_rear[..., 0] * e[..., 0] + front_rear[..., 1] * e[..., 1]
+    """:math:`H_f E + H_r E^*`: a receptance pair (2, ...) under the truck input factors ``e`` (2, ...)."""
+    return front_rear[0] * e[0] + front_rear[1] * e[1]
 
 
-def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
+def _abs2(z: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """:math:`|z|^2 = \\Re(z)^2 + \\Im(z)^2` into the real array ``out``."""
+    np.multiply(z.real, z.real, out=out)
+    out += z.imag * z.imag
+    return out
+
+
+def _response_psds(rec: PointReceptances, phase: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
     """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at one speed: the mean-square sum over the track
     components (no cross spectra, report D.2).
 
-    .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f)
+    .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f), \\qquad
+              |H_{a,c}|^2 = |H_f E + H_r E^*|^2 = |H_f + H_r e^{-j 2\\pi L_T/\\lambda}|^2 E^2
 
-    ``e`` holds the truck input factors (n_freq, 2) and ``inputs`` the temporal track PSDs (n_freq,) at the
-    speed; the PSDs are written to ``out`` (2, n_point, n_freq), vertical then lateral.
+    ``phase`` holds the rear-truck phase factor (n_freq,) and ``inputs`` the temporal track PSDs times the
+    squared chordal transfer :math:`E^2 P_{in,c}` (n_freq,) at the speed; the PSDs are written to ``out``
+    (2, n_point, n_freq), vertical then lateral.
     """
     sv, sl = out
-    np.multiply(np.abs(_combine(rec.vertical, e)) ** 2, inputs["surface"], out=sv)
+    scratch = np.empty(sv.shape)
+    np.multiply(_abs2(rec.vertical[1] * phase + rec.vertical[0], sv), inputs["surface"], out=sv)
     roll2 = rec.vertical_per_roll**2
+    roll = np.empty(phase.shape)
     for k, c in enumerate(("alignment", "cross_level")):
-        sv += roll2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])
-        sensed = np.abs(_combine(rec.lateral[c], e)) ** 2 * inputs[c]
-        if k == 0:
-            sl[...] = sensed
-        else:
-            sl += sensed
+        _abs2(rec.roll[c][1] * phase + rec.roll[c][0], roll)
+        sv += roll2 * (roll * inputs[c])
+        target = sl if k == 0 else scratch
+        np.multiply(_abs2(rec.lateral[c][1] * phase + rec.lateral[c][0], target), inputs[c], out=target)
+    sl += scratch
 
 
 def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: float) -> dict[str, tuple]:
@@ -500,7 +530,7 @@ def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: 
             "seat": (seat_x, seat_offset_m, p.seat_height)}
 
 
-def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_per_s: Sequence[float],
+def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, speeds_m_per_s: Sequence[float],
               positions: Sequence[str], seat_x_m: float | None, seat_offset_m: float, wz_form: str,
               bands: Bands) -> list[RideResult]:
     """Responses and indices at every speed and position, batched: arrays (speed, position, frequency)."""
@@ -508,19 +538,22 @@ def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_
         if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
             raise InputError(f"speed must be positive and finite, got {speed!r} m/s", field="speed")
     v = np.array(speeds_m_per_s, dtype=float)
-    f, p = tr.frequency_hz, tr.params
     grid = _grid(f)
-    inputs = {c: spectrum.temporal_psd(c, f, v) for c in ("surface", "alignment", "cross_level")}
     coords = _position_coordinates(p, seat_x_m, seat_offset_m)
-    e = truck_input_factors(f, v, p.truck_centres_m, p.truck_wheelbase_m)
-    rec = point_receptances(tr, [coords[pos] for pos in positions])
+    rec = _carbody_points(p, f, [coords[pos] for pos in positions])
+    # the truck input factors E = cos(pi b / lambda) and E* = E exp(-j 2 pi L_T / lambda): the squared chordal
+    # transfer goes with the input PSDs, the rear-truck phase with the receptances
+    wavenumber = f[None, :] / v[:, None]
+    chord2 = np.cos(np.pi * p.truck_wheelbase_m * wavenumber) ** 2
+    phase = np.exp(-2j * np.pi * p.truck_centres_m * wavenumber)
+    inputs = {c: spectrum.temporal_psd(c, f, v) * chord2 for c in ("surface", "alignment", "cross_level")}
     # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency); the spectra
     # and band mean squares one speed at a time, so that the (position, frequency) arrays stay in cache
     g2 = G0_M_PER_S2**2
     responses, psds = np.empty((2, 2, v.size, len(positions), f.size))
     band_ms = np.empty((2, v.size, len(positions), bands.centre_hz.size))
     for i in range(v.size):
-        _response_psds(rec, e[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
+        _response_psds(rec, phase[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
         np.divide(responses[:, i], g2, out=psds[:, i])
         band_ms[:, i] = band_mean_squares(f, psds[:, i], bands)
     sv, sl = responses
@@ -627,8 +660,8 @@ def ride_quality(vehicle, speed_m_per_s: float, track: str | TrackSpectrum | Non
     Report sec. 2.7, appendix D (flow chart figure D-4).
     """
     name, params, f, bands = _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
-    return _evaluate(name, vehicle_transfer(params, f), _track(track, corridor), [speed_m_per_s], positions, seat_x_m,
-                     seat_offset_m, wz_form, bands)[0]
+    return _evaluate(name, params, f, _track(track, corridor), [speed_m_per_s], positions, seat_x_m, seat_offset_m,
+                     wz_form, bands)[0]
 
 
 def ride_sweep(vehicle, speeds_m_per_s: Sequence[float], track: str | TrackSpectrum | None = None, *,
@@ -685,5 +718,5 @@ def ride_sweep(vehicle, speeds_m_per_s: Sequence[float], track: str | TrackSpect
     if len(speeds_m_per_s) == 0:
         raise InputError("give at least one speed", field="speeds")
     name, params, f, bands = _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
-    return _evaluate(name, vehicle_transfer(params, f), _track(track, corridor), speeds_m_per_s, positions, seat_x_m,
-                     seat_offset_m, wz_form, bands)
+    return _evaluate(name, params, f, _track(track, corridor), speeds_m_per_s, positions, seat_x_m, seat_offset_m,
+                     wz_form, bands)

@@ -7,15 +7,19 @@ Then
 
 .. math:: \\left[-\\omega^2 M + K_g + \\sum_e Z_e a_e a_e^T\\right] X = \\sum_e Z_e a_e b_e^T \\; U
 
-which is solved by one batched ``numpy.linalg.solve`` over all frequencies.
+which is solved for all frequencies at once by sparse symmetric elimination (the truck and wheelset DOFs
+condensed onto the carbody, :meth:`LinearSystem.receptance`), with ``numpy.linalg.solve`` on the whole
+matrices as the reference and the fallback (:meth:`LinearSystem.dense_receptance`).
 
 References
 ----------
-Report appendix D.2 (Laplace-transformed equations solved by matrix inversion).
+Report appendix D.2 (Laplace-transformed equations solved by matrix inversion); G. H. Golub and C. F. Van Loan,
+*Matrix Computations*, 4th ed. (2013), sec. 4.1 and 11.1.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,10 +48,17 @@ class Element:
     def impedance(self, omega: np.ndarray) -> np.ndarray:
         """Complex dynamic stiffness at circular frequencies [rad/s]."""
         if len(self.stages) == 1:
-            k, c = self.stages[0]
-            return k + 1j * omega * c
-        compliance = sum(1.0 / (k + 1j * omega * c) for k, c in self.stages)
+            return _stage(*self.stages[0], omega)
+        compliance = sum(1.0 / _stage(k, c, omega) for k, c in self.stages)
         return 1.0 / compliance
+
+
+def _stage(k: float, c: float, omega: np.ndarray) -> np.ndarray:
+    """:math:`k + j\\omega c`, written part by part (the same values as the complex arithmetic gives)."""
+    z = np.empty(omega.shape, dtype=complex)
+    z.real = k
+    np.multiply(omega, c, out=z.imag)
+    return z
 
 
 @dataclass(frozen=True)
@@ -78,51 +89,237 @@ class LinearSystem:
                              "negative: check the suspension stiffnesses and, for roll, the centre-of-gravity "
                              "heights)", field="suspension")
 
-    def receptance(self, frequency_hz: np.ndarray) -> np.ndarray:
+    def receptance(self, frequency_hz: np.ndarray, dofs: Sequence[str] | None = None) -> np.ndarray:
         """DOF displacements per unit track input, shape (n_freq, n_dof, n_input), complex.
 
         .. math:: X(\\omega) = A(\\omega)^{-1} F(\\omega), \\qquad
                   A = -\\omega^2 M + K_g + \\sum_e Z_e(\\omega)\\, a_e a_e^T, \\qquad
                   F = \\sum_e Z_e(\\omega)\\, a_e b_e^T
 
+        A is symmetric and sparse: the truck frames and wheelsets couple to the carbody only through their
+        suspension stages. It is factored by symmetric Gaussian elimination (:math:`A = L D L^T`, no pivoting)
+        over its non-zero entries only, with every operation applied to all frequencies at once, in a
+        minimum-degree order (:func:`elimination_order`) that takes the requested DOFs last: the wheelsets,
+        truck frames and suspended mass are condensed onto the carbody. Eliminating DOF d updates its
+        neighbours i, j
+
+        .. math:: A_{ij} \\leftarrow A_{ij} - \\frac{A_{id} A_{dj}}{A_{dd}}, \\qquad
+                  F_i \\leftarrow F_i - \\frac{A_{id}}{A_{dd}} F_d
+
+        and back-substitution in the reverse order gives :math:`X_d = (F_d - \\sum_j A_{dj} X_j)/A_{dd}`,
+        for the requested DOFs only. Where a pivot falls below :data:`PIVOT_TOLERANCE` times the magnitude of
+        its diagonal's terms (a DOF near the resonance of its own stages with the others held, undamped or
+        nearly so), that frequency is solved again by LAPACK with partial pivoting (:meth:`dense_receptance`).
+
         Parameters
         ----------
         frequency_hz : numpy.ndarray
             Frequencies [Hz], 1-D, non-negative.
+        dofs : sequence of str, optional
+            The DOFs wanted (names of :attr:`dof_names`), in that order; default all.
 
         Returns
         -------
         numpy.ndarray
-            Receptances [m/m, rad/m], one batched LAPACK solve over all frequencies.
+            Receptances [m/m, rad/m]: a view, ordered (n_freq, n_dof, n_input), of an array stored
+            (n_dof, n_input, n_freq) (each DOF's response to each input contiguous over the frequencies).
 
         References
         ----------
-        Report appendix D.2 (the Laplace-transformed equations solved by matrix inversion).
+        Report appendix D.2 (the Laplace-transformed equations solved by matrix inversion); G. H. Golub and
+        C. F. Van Loan, *Matrix Computations*, 4th ed. (2013), sec. 4.1 (LDL^T) and 11.1 (sparse elimination,
+        minimum degree).
         """
         f = np.asarray(frequency_hz, dtype=float)
         if f.ndim != 1 or np.any(~np.isfinite(f)) or np.any(f < 0):
             raise InputError("frequencies must be a 1-D array of non-negative finite values [Hz]")
+        unknown = [] if dofs is None else [d for d in dofs if d not in self.dof_names]
+        if unknown:
+            raise InputError(f"unknown DOF(s) {unknown}; the model has {', '.join(self.dof_names)}")
         self.check_stable()
         omega = 2 * np.pi * f
+        nd = self.mass.shape[0]
+        wanted = list(range(nd)) if dofs is None else [self.dof_names.index(d) for d in dofs]
+        a, rhs = self._entries(omega)
+        size = self._diagonal_sizes(omega)
+        steps, doubtful = [], np.zeros(f.size, dtype=bool)
+        for d in elimination_order(self._pattern(), nd, last=wanted):
+            pivot = a.pop((d, d))
+            magnitude = pivot.real**2 + pivot.imag**2
+            doubtful |= magnitude < (PIVOT_TOLERANCE * size[d]) ** 2
+            # 1/A_dd = conj(A_dd)/|A_dd|^2 (a zero pivot is flagged above and solved again below)
+            inverse = np.empty_like(pivot)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                np.divide(pivot.real, magnitude, out=inverse.real)
+                np.divide(pivot.imag, magnitude, out=inverse.imag)
+            np.negative(inverse.imag, out=inverse.imag)
+            column = {i: a.pop(key) for i in range(nd) if (key := (min(i, d), max(i, d))) in a}
+            force = rhs.pop(d, {})
+            neighbours = sorted(column)
+            for k, i in enumerate(neighbours):
+                ratio = column[i] * inverse
+                for j in neighbours[k:]:
+                    _subtract(a, (i, j), ratio * column[j])
+                row = rhs.setdefault(i, {})
+                for c, value in force.items():
+                    _subtract(row, c, ratio * value)
+            steps.append((d, inverse, column, force))
+        # back-substitution for the wanted DOFs, eliminated last: their neighbours are wanted DOFs too
+        out = np.zeros((len(wanted), len(self.input_names), f.size), dtype=complex)
+        x: dict[int, dict[int, np.ndarray]] = {}
+        for d, inverse, column, force in reversed(steps[len(steps) - len(wanted):]):
+            xd = x[d] = {}
+            for c in sorted(set(force).union(*(x[j] for j in column))):
+                total = force.get(c)
+                for j, value in column.items():
+                    if c in x[j]:
+                        term = value * x[j][c]
+                        total = -term if total is None else np.subtract(total, term, out=term)
+                xd[c] = np.multiply(total, inverse, out=out[wanted.index(d), c])
+        if np.any(doubtful):
+            at = np.flatnonzero(doubtful)
+            out[:, :, at] = self.dense_receptance(f[at])[:, wanted, :].transpose(1, 2, 0)
+        return out.transpose(2, 0, 1)
+
+    def dense_receptance(self, frequency_hz: np.ndarray) -> np.ndarray:
+        """The receptances of :meth:`receptance` by LAPACK: the whole matrices, solved with partial pivoting.
+
+        .. math:: X(\\omega) = A(\\omega)^{-1} F(\\omega)
+
+        Parameters
+        ----------
+        frequency_hz : numpy.ndarray
+            Frequencies [Hz], 1-D, non-negative (not checked: the caller has).
+
+        Returns
+        -------
+        numpy.ndarray
+            Receptances [m/m, rad/m], shape (n_freq, n_dof, n_input); one batched ``numpy.linalg.solve``.
+
+        References
+        ----------
+        Report appendix D.2.
+        """
+        omega = 2 * np.pi * np.asarray(frequency_hz, dtype=float)
         nd, ni = self.mass.shape[0], len(self.input_names)
-        # entries on the first axis, frequencies on the last: each element adds its few rows of n_freq values
-        # (the same sums, in element order, as adding its blocks to (n_freq, n_dof, n_dof) arrays)
-        dynamic = np.zeros((nd * nd, f.size), dtype=complex)
-        rhs = np.zeros((nd * ni, f.size), dtype=complex)
+        dynamic = np.zeros((omega.size, nd, nd), dtype=complex)
+        forcing = np.zeros((omega.size, nd, ni), dtype=complex)
         for e in self.elements:
-            z = e.impedance(omega)[None, :]
-            rows, cols = np.flatnonzero(e.a), np.flatnonzero(e.b)
-            dynamic[(rows[:, None] * nd + rows[None, :]).ravel()] += z * np.outer(e.a[rows], e.a[rows]).reshape(-1, 1)
-            if cols.size:
-                rhs[(rows[:, None] * ni + cols[None, :]).ravel()] += z * np.outer(e.a[rows], e.b[cols]).reshape(-1, 1)
-        # the inertia and gravity terms -omega^2 M + K_g, on the entries where they are not zero (adding zero
-        # elsewhere changes nothing)
-        mass, gravity = self.mass.ravel(), self.gravity_stiffness.ravel()
-        at = np.flatnonzero((mass != 0) | (gravity != 0))
-        dynamic[at] += -(omega**2)[None, :] * mass[at, None] + gravity[at, None]
-        # contiguous (n_freq, n, n) stacks: LAPACK's batched loop copies strided operands slowly
-        return np.linalg.solve(np.ascontiguousarray(dynamic.reshape(nd, nd, f.size).transpose(2, 0, 1)),
-                               np.ascontiguousarray(rhs.reshape(nd, ni, f.size).transpose(2, 0, 1)))
+            z = e.impedance(omega)[:, None, None]
+            dynamic += z * np.outer(e.a, e.a)
+            forcing += z * np.outer(e.a, e.b)
+        dynamic += -(omega**2)[:, None, None] * self.mass + self.gravity_stiffness
+        return np.linalg.solve(dynamic, forcing)
+
+    def _pattern(self) -> set[tuple[int, int]]:
+        """The structurally non-zero entries (i <= j) of the dynamic stiffness matrix."""
+        nonzero = (self.mass != 0) | (self.gravity_stiffness != 0)
+        for e in self.elements:
+            nonzero |= np.outer(e.a != 0, e.a != 0)
+        return {(int(i), int(j)) for i, j in zip(*np.nonzero(np.triu(nonzero)), strict=True)}
+
+    def _entries(self, omega: np.ndarray) -> tuple[dict, dict]:
+        """The non-zero entries of A (i <= j) and of F (DOF -> input -> values) over the frequencies.
+
+        Each element adds its terms in element order, then the inertia and gravity terms are added: the sums
+        of the dense assembly (:meth:`dense_receptance`), in the same order, so the same values."""
+        a: dict[tuple[int, int], np.ndarray] = {}
+        rhs: dict[int, dict[int, np.ndarray]] = {}
+        for e in self.elements:
+            z = e.impedance(omega)
+            rows, cols = np.flatnonzero(e.a).tolist(), np.flatnonzero(e.b).tolist()
+            coefficients = e.a.tolist()
+            for k, i in enumerate(rows):
+                for j in rows[k:]:
+                    _add(a, (i, j), z, coefficients[i] * coefficients[j])
+                row = rhs.setdefault(i, {})
+                for c in cols:
+                    _add(row, c, z, coefficients[i] * float(e.b[c]))
+        w2 = omega**2
+        for i, j in zip(*np.nonzero(np.triu((self.mass != 0) | (self.gravity_stiffness != 0))), strict=True):
+            term = -w2 * self.mass[i, j] + self.gravity_stiffness[i, j]
+            key = (int(i), int(j))
+            if key in a:
+                a[key] += term
+            else:
+                a[key] = term.astype(complex)
+        return a, rhs
+
+    def _diagonal_sizes(self, omega: np.ndarray) -> np.ndarray:
+        """A bound on the magnitude of the terms of each diagonal entry of A, shape (n_dof, n_freq) [SI]:
+        :math:`\\sum_e a_{e,d}^2 (k_{e,1} + \\omega c_{e,1}) + \\omega^2 |M_{dd}| + |K_{g,dd}|`, with the first
+        stage of each element (a series chain's impedance is at most :math:`\\sqrt 2` times any stage's)."""
+        stiffness, damping = np.abs(np.diag(self.gravity_stiffness)).copy(), np.zeros(self.mass.shape[0])
+        for e in self.elements:
+            k, c = e.stages[0]
+            stiffness += e.a**2 * abs(k)
+            damping += e.a**2 * abs(c)
+        return stiffness[:, None] + damping[:, None] * omega + np.abs(np.diag(self.mass))[:, None] * omega**2
+
+
+PIVOT_TOLERANCE = 1e-3
+"""Smallest pivot of the elimination in :meth:`LinearSystem.receptance`, relative to the magnitudes of the terms
+of its diagonal entry, below which a frequency is solved by LAPACK instead (the elimination's error grows as the
+inverse of this ratio)."""
+
+
+def _add(entries: dict, key, z: np.ndarray, coefficient: float) -> None:
+    """entries[key] += coefficient z, or = coefficient z for a new entry (a new array)."""
+    if key not in entries:
+        entries[key] = z * coefficient
+    elif coefficient == 1.0:
+        entries[key] += z
+    elif coefficient == -1.0:
+        entries[key] -= z
+    else:
+        entries[key] += z * coefficient
+
+
+def _subtract(entries: dict, key, value: np.ndarray) -> None:
+    """entries[key] -= value, or = -value for a new entry (fill-in); ``value`` may be overwritten."""
+    if key in entries:
+        entries[key] -= value
+    else:
+        entries[key] = np.negative(value, out=value)
+
+
+def elimination_order(pattern: set[tuple[int, int]], n: int, last: Sequence[int] = ()) -> list[int]:
+    """Minimum-degree elimination order of a symmetric sparsity pattern (ties: the lower index first), the DOFs
+    ``last`` after all the others.
+
+    Parameters
+    ----------
+    pattern : set of (int, int)
+        Structurally non-zero entries (i, j), i <= j.
+    n : int
+        Number of DOFs.
+    last : sequence of int
+        DOFs to eliminate after every other one (in minimum-degree order among themselves).
+
+    Returns
+    -------
+    list of int
+        The DOFs in the order they are eliminated. Each eliminated DOF joins its remaining neighbours into a
+        clique (the fill-in of Gaussian elimination).
+
+    References
+    ----------
+    Golub and Van Loan (2013), sec. 11.1.
+    """
+    adjacent = {i: set() for i in range(n)}
+    for i, j in pattern:
+        if i != j:
+            adjacent[i].add(j)
+            adjacent[j].add(i)
+    order, late = [], set(last)
+    while adjacent:
+        d = min(adjacent, key=lambda k: (k in late, len(adjacent[k]), k))
+        neighbours = adjacent.pop(d)
+        for i in neighbours:
+            adjacent[i] |= neighbours - {i}
+            adjacent[i].discard(d)
+        order.append(d)
+    return order
 
 
 def unit(n: int, i: int) -> np.ndarray:

@@ -39,12 +39,14 @@ def test_receptance_equals_a_dense_solve_frequency_by_frequency(params):
     f = np.array([0.0, 0.7, 1.3, 9.0, 45.0])
     for system in (vertical_system(params), lateral_system(params)):
         got = system.receptance(f)
+        # round-off of either solver: relative to the largest response of the same DOF (same units) on the grid
+        scale = np.max(np.abs(got), axis=(0, 2))[:, None]
         for i, w in enumerate(2 * np.pi * f):
             z = [e.impedance(np.array([w]))[0] for e in system.elements]
             a = -(w**2) * system.mass + system.gravity_stiffness + sum(
                 zi * np.outer(e.a, e.a) for zi, e in zip(z, system.elements, strict=True))
             rhs = sum(zi * np.outer(e.a, e.b) for zi, e in zip(z, system.elements, strict=True))
-            assert np.allclose(got[i], np.linalg.solve(a, rhs), rtol=1e-12, atol=0.0)
+            assert np.all(np.abs(got[i] - np.linalg.solve(a, rhs)) <= 1e-12 * scale)
 
 
 def test_series_impedance_is_the_sum_of_compliances():
