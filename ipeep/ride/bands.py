@@ -77,10 +77,13 @@ def trapezoid_weights(frequency_hz: np.ndarray) -> np.ndarray:
 
 def cumulative_integral(frequency_hz: np.ndarray, psd: np.ndarray) -> np.ndarray:
     """Running trapezoidal integral of ``psd`` over the last axis, zero at the first frequency."""
-    f = np.asarray(frequency_hz, dtype=float)
-    p = np.asarray(psd, dtype=float)
+    return _running(np.asarray(psd, dtype=float), np.diff(np.asarray(frequency_hz, dtype=float)))
+
+
+def _running(p: np.ndarray, width: np.ndarray) -> np.ndarray:
+    """The running trapezoidal integral of ``p`` over intervals of widths ``width`` (last axis)."""
     out = np.zeros(p.shape)
-    np.cumsum(0.5 * (p[..., 1:] + p[..., :-1]) * np.diff(f), axis=-1, out=out[..., 1:])
+    np.cumsum(0.5 * (p[..., 1:] + p[..., :-1]) * width, axis=-1, out=out[..., 1:])
     return out
 
 
@@ -111,19 +114,39 @@ def band_mean_squares(frequency_hz: np.ndarray, psd: np.ndarray, bands: Bands) -
     ----------
     Report sec. 2.7 (third-octave rms acceleration values); IEC 61260-1:2014 (band edges).
     """
-    f = np.asarray(frequency_hz, dtype=float)
-    if f.ndim != 1 or f.size < 2 or np.any(np.diff(f) <= 0):
-        raise InputError("frequencies must be a strictly increasing 1-D array of at least two values")
-    running = cumulative_integral(f, psd)
-    n = bands.centre_hz.size
-    edges = _read_at(running, f, np.clip(np.concatenate([bands.upper_hz, bands.lower_hz]), f[0], f[-1]))
-    return edges[..., :n] - edges[..., n:]
+    return BandReader(frequency_hz, bands)(psd)
 
 
-def _read_at(values: np.ndarray, f: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Linear interpolation of ``values`` (grid ``f`` on the last axis) at points ``x`` within the grid, for
-    every leading index at once (``numpy.interp``'s formula, row by row)."""
-    j = np.clip(np.searchsorted(f, x, side="right") - 1, 0, f.size - 2)
-    left, right = values[..., j], values[..., j + 1]
-    slope = (right - left) / (f[j + 1] - f[j])
-    return np.where(x == f[j + 1], right, slope * (x - f[j]) + left)
+class BandReader:
+    """:func:`band_mean_squares` on one grid and set of bands, with what does not depend on the PSD (the
+    interval widths, the grid interval of each band edge and its interpolation weights) computed once.
+
+    Parameters
+    ----------
+    frequency_hz : numpy.ndarray
+        Increasing frequencies [Hz], shape (n,).
+    bands : Bands
+        Band edges [Hz]; edges beyond the grid are clipped to it.
+    """
+
+    def __init__(self, frequency_hz: np.ndarray, bands: Bands):
+        f = np.asarray(frequency_hz, dtype=float)
+        if f.ndim != 1 or f.size < 2 or np.any(np.diff(f) <= 0):
+            raise InputError("frequencies must be a strictly increasing 1-D array of at least two values")
+        self.width_hz = np.diff(f)
+        self.n_bands = bands.centre_hz.size
+        # numpy.interp's formula at the edges x: left + slope (x - f_j) on the interval j, the right value at
+        # its end
+        x = np.clip(np.concatenate([bands.upper_hz, bands.lower_hz]), f[0], f[-1])
+        self.j = np.clip(np.searchsorted(f, x, side="right") - 1, 0, f.size - 2)
+        self.offset_hz = x - f[self.j]
+        self.interval_hz = f[self.j + 1] - f[self.j]
+        self.at_end = x == f[self.j + 1]
+
+    def __call__(self, psd: np.ndarray) -> np.ndarray:
+        """Band mean squares [unit^2], shape (..., n_bands), of PSDs [unit^2/Hz] shape (..., n)."""
+        running = _running(np.asarray(psd, dtype=float), self.width_hz)
+        left, right = running[..., self.j], running[..., self.j + 1]
+        slope = (right - left) / self.interval_hz
+        edges = np.where(self.at_end, right, slope * self.offset_hz + left)
+        return edges[..., :self.n_bands] - edges[..., self.n_bands:]

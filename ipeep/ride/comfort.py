@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from ipeep.errors import InputError
-from ipeep.ride.bands import Bands, band_mean_squares, third_octave_bands, trapezoid_weights
+from ipeep.ride.bands import BandReader, Bands, third_octave_bands, trapezoid_weights
 from ipeep.ride.lateral import DOFS as LATERAL_DOFS
 from ipeep.ride.lateral import lateral_displacement_row, lateral_system
 from ipeep.ride.params import RideParams, corridor_track_values, ride_params_from_model
@@ -331,10 +331,17 @@ class VehicleTransfer:
 
 @dataclass(frozen=True)
 class _Grid:
-    """What every evaluation on one frequency grid shares, whatever the vehicle and speed (read-only arrays)."""
+    """What every evaluation on one frequency grid shares, whatever the vehicle and speed (read-only arrays):
+    the trapezoid weights and the ISO weightings."""
 
+    key: bytes
     trapezoid: np.ndarray
     weightings: dict[str, np.ndarray]
+
+    @property
+    def bands(self) -> tuple[Bands, BandReader]:
+        """The third-octave bands the grid covers (:func:`_prepare`) and their reader (computed once)."""
+        return _bands_of(self.key)
 
 
 @functools.lru_cache(maxsize=8)
@@ -343,12 +350,51 @@ def _grid_of(key: bytes) -> _Grid:
     arrays = [trapezoid_weights(f), *(frequency_weighting(f, name) for name in ISO_WEIGHTINGS)]
     for a in arrays:
         a.flags.writeable = False
-    return _Grid(arrays[0], dict(zip(ISO_WEIGHTINGS, arrays[1:], strict=True)))
+    return _Grid(key, arrays[0], dict(zip(ISO_WEIGHTINGS, arrays[1:], strict=True)))
+
+
+@functools.lru_cache(maxsize=8)
+def _bands_of(key: bytes) -> tuple[Bands, BandReader]:
+    f = np.frombuffer(key)
+    bands = third_octave_bands(max(0.5, f[0] * 10 ** (1 / 20)), min(80.0, f[-1] * 10 ** (-1 / 20)))
+    return bands, BandReader(f, bands)
 
 
 def _grid(frequency_hz: np.ndarray) -> _Grid:
-    """The trapezoid weights and ISO weightings of a grid, computed once per grid (the last few are kept)."""
+    """What a grid's evaluations share (:class:`_Grid`), computed once per grid (the last few are kept)."""
     return _grid_of(np.ascontiguousarray(frequency_hz, dtype=float).tobytes())
+
+
+class _Same:
+    """A key that matches only the very object it holds (and keeps it alive while it is cached)."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: Any):
+        self.value = value
+
+    def __hash__(self) -> int:
+        return id(self.value)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Same) and other.value is self.value
+
+
+@functools.lru_cache(maxsize=8)
+def _inputs_of(spectrum: _Same, grid_key: bytes, speeds: tuple[float, ...]) -> dict[str, np.ndarray]:
+    f, v = np.frombuffer(grid_key), np.array(speeds)
+    inputs = {c: spectrum.value.temporal_psd(c, f, v) for c in ("surface", "alignment", "cross_level")}
+    for a in inputs.values():
+        a.flags.writeable = False
+    return inputs
+
+
+def _track_inputs(spectrum: TrackSpectrum, grid: _Grid, speeds_m_per_s: np.ndarray) -> dict[str, np.ndarray]:
+    """The temporal track PSDs (n_speed, n_freq) [m^2/Hz] of the three components at the speeds
+    (:meth:`ipeep.ride.track.TrackSpectrum.temporal_psd`): they depend on the spectrum, grid and speeds only,
+    so the vehicles of a train rated at the same speeds share them (the last few are kept, read-only; a spectrum
+    is immutable, and is matched by identity)."""
+    return _inputs_of(_Same(spectrum), grid.key, tuple(speeds_m_per_s.tolist()))
 
 
 def vehicle_transfer(params: RideParams, frequency_hz: np.ndarray) -> VehicleTransfer:
@@ -539,6 +585,7 @@ def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, 
             raise InputError(f"speed must be positive and finite, got {speed!r} m/s", field="speed")
     v = np.array(speeds_m_per_s, dtype=float)
     grid = _grid(f)
+    reader = grid.bands[1]
     coords = _position_coordinates(p, seat_x_m, seat_offset_m)
     rec = _carbody_points(p, f, [coords[pos] for pos in positions])
     # the truck input factors E = cos(pi b / lambda) and E* = E exp(-j 2 pi L_T / lambda): the squared chordal
@@ -546,7 +593,7 @@ def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, 
     wavenumber = f[None, :] / v[:, None]
     chord2 = np.cos(np.pi * p.truck_wheelbase_m * wavenumber) ** 2
     phase = np.exp(-2j * np.pi * p.truck_centres_m * wavenumber)
-    inputs = {c: spectrum.temporal_psd(c, f, v) * chord2 for c in ("surface", "alignment", "cross_level")}
+    inputs = {c: psd * chord2 for c, psd in _track_inputs(spectrum, grid, v).items()}
     # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency); the spectra
     # and band mean squares one speed at a time, so that the (position, frequency) arrays stay in cache
     g2 = G0_M_PER_S2**2
@@ -555,7 +602,7 @@ def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, 
     for i in range(v.size):
         _response_psds(rec, phase[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
         np.divide(responses[:, i], g2, out=psds[:, i])
-        band_ms[:, i] = band_mean_squares(f, psds[:, i], bands)
+        band_ms[:, i] = reader(psds[:, i])
     sv, sl = responses
     psd_v, psd_l = psds
     bv, bl = np.sqrt(band_ms)
@@ -607,8 +654,7 @@ def _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
         raise InputError(f"unknown position(s) {unknown}; expected some of {', '.join(POSITIONS)}", field="positions")
     if wz_form not in ("report", "sperling"):
         raise InputError(f"wz_form must be 'report' or 'sperling', got {wz_form!r}", field="wz_form")
-    bands = third_octave_bands(max(0.5, f[0] * 10 ** (1 / 20)), min(80.0, f[-1] * 10 ** (-1 / 20)))
-    return name, params, f, bands
+    return name, params, f, _grid(f).bands[0]
 
 
 def _track(track, corridor) -> TrackSpectrum:

@@ -45,6 +45,13 @@ class Element:
     b: np.ndarray
     stages: tuple[tuple[float, float], ...]
 
+    def static_stiffness(self) -> float:
+        """The impedance at zero frequency, :math:`1/\\sum_i 1/k_i` [N/m or N m/rad] (zero if a stage is)."""
+        stiffness = [k for k, _ in self.stages]
+        if len(stiffness) == 1:
+            return float(stiffness[0])
+        return 0.0 if 0.0 in stiffness else 1.0 / sum(1.0 / k for k in stiffness)
+
     def impedance(self, omega: np.ndarray) -> np.ndarray:
         """Complex dynamic stiffness at circular frequencies [rad/s]."""
         if len(self.stages) == 1:
@@ -75,7 +82,7 @@ class LinearSystem:
         """Stiffness matrix at zero frequency [SI]."""
         k = self.gravity_stiffness.copy()
         for e in self.elements:
-            k += e.impedance(np.zeros(1))[0].real * np.outer(e.a, e.a)
+            k += e.static_stiffness() * np.outer(e.a, e.a)
         return k
 
     def check_stable(self) -> None:
@@ -141,12 +148,17 @@ class LinearSystem:
         nd = self.mass.shape[0]
         wanted = list(range(nd)) if dofs is None else [self.dof_names.index(d) for d in dofs]
         a, rhs = self._entries(omega)
-        size = self._diagonal_sizes(omega)
+        stiffness, damping, inertia = self._diagonal_terms()
+        w2 = omega**2
         steps, doubtful = [], np.zeros(f.size, dtype=bool)
-        for d in elimination_order(self._pattern(), nd, last=wanted):
+        for d in elimination_order(set(a), nd, last=wanted):
             pivot = a.pop((d, d))
             magnitude = pivot.real**2 + pivot.imag**2
-            doubtful |= magnitude < (PIVOT_TOLERANCE * size[d]) ** 2
+            size = damping[d] * omega
+            size += stiffness[d]
+            size += inertia[d] * w2
+            size *= PIVOT_TOLERANCE
+            doubtful |= magnitude < np.square(size, out=size)
             # 1/A_dd = conj(A_dd)/|A_dd|^2 (a zero pivot is flagged above and solved again below)
             inverse = np.empty_like(pivot)
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -211,13 +223,6 @@ class LinearSystem:
         dynamic += -(omega**2)[:, None, None] * self.mass + self.gravity_stiffness
         return np.linalg.solve(dynamic, forcing)
 
-    def _pattern(self) -> set[tuple[int, int]]:
-        """The structurally non-zero entries (i <= j) of the dynamic stiffness matrix."""
-        nonzero = (self.mass != 0) | (self.gravity_stiffness != 0)
-        for e in self.elements:
-            nonzero |= np.outer(e.a != 0, e.a != 0)
-        return {(int(i), int(j)) for i, j in zip(*np.nonzero(np.triu(nonzero)), strict=True)}
-
     def _entries(self, omega: np.ndarray) -> tuple[dict, dict]:
         """The non-zero entries of A (i <= j) and of F (DOF -> input -> values) over the frequencies.
 
@@ -227,14 +232,15 @@ class LinearSystem:
         rhs: dict[int, dict[int, np.ndarray]] = {}
         for e in self.elements:
             z = e.impedance(omega)
-            rows, cols = np.flatnonzero(e.a).tolist(), np.flatnonzero(e.b).tolist()
-            coefficients = e.a.tolist()
+            dof, inp = e.a.tolist(), e.b.tolist()
+            rows = [i for i, value in enumerate(dof) if value != 0.0]
+            cols = [c for c, value in enumerate(inp) if value != 0.0]
             for k, i in enumerate(rows):
                 for j in rows[k:]:
-                    _add(a, (i, j), z, coefficients[i] * coefficients[j])
+                    _add(a, (i, j), z, dof[i] * dof[j])
                 row = rhs.setdefault(i, {})
                 for c in cols:
-                    _add(row, c, z, coefficients[i] * float(e.b[c]))
+                    _add(row, c, z, dof[i] * inp[c])
         w2 = omega**2
         for i, j in zip(*np.nonzero(np.triu((self.mass != 0) | (self.gravity_stiffness != 0))), strict=True):
             term = -w2 * self.mass[i, j] + self.gravity_stiffness[i, j]
@@ -245,16 +251,16 @@ class LinearSystem:
                 a[key] = term.astype(complex)
         return a, rhs
 
-    def _diagonal_sizes(self, omega: np.ndarray) -> np.ndarray:
-        """A bound on the magnitude of the terms of each diagonal entry of A, shape (n_dof, n_freq) [SI]:
-        :math:`\\sum_e a_{e,d}^2 (k_{e,1} + \\omega c_{e,1}) + \\omega^2 |M_{dd}| + |K_{g,dd}|`, with the first
-        stage of each element (a series chain's impedance is at most :math:`\\sqrt 2` times any stage's)."""
-        stiffness, damping = np.abs(np.diag(self.gravity_stiffness)).copy(), np.zeros(self.mass.shape[0])
+    def _diagonal_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Bounds on the terms of each diagonal entry of A [SI]: stiffness, damping and inertia per DOF, whose
+        :math:`k_d + \\omega c_d + \\omega^2 m_d` bounds their magnitudes, with each element's first stage (a
+        series chain's impedance is at most :math:`\\sqrt 2` times any stage's)."""
+        stiffness, damping = np.abs(np.diag(self.gravity_stiffness)), np.zeros(self.mass.shape[0])
         for e in self.elements:
             k, c = e.stages[0]
-            stiffness += e.a**2 * abs(k)
-            damping += e.a**2 * abs(c)
-        return stiffness[:, None] + damping[:, None] * omega + np.abs(np.diag(self.mass))[:, None] * omega**2
+            stiffness = stiffness + e.a**2 * abs(k)
+            damping = damping + e.a**2 * abs(c)
+        return stiffness.tolist(), damping.tolist(), np.abs(np.diag(self.mass)).tolist()
 
 
 PIVOT_TOLERANCE = 1e-3

@@ -59,7 +59,7 @@ def test_carbody_dofs_alone_equal_the_full_solve():
 def test_elimination_condenses_wheelsets_and_trucks_onto_the_carbody():
     s = vertical_system(ride_params_from_model(metroliner()))
     names = s.dof_names
-    order = [names[i] for i in elimination_order(s._pattern(), len(names), last=[0, 1, 2])]
+    order = [names[i] for i in elimination_order(set(s._entries(np.ones(1))[0]), len(names), last=[0, 1, 2])]
     assert order[0] == "front_unsprung"  # a leaf: only the front truck frame is its neighbour
     assert set(order[-3:]) == {"bounce", "pitch", "bending"}
 
