@@ -77,6 +77,39 @@ def _scalar(value):
     return value.item() if isinstance(value, np.ndarray) and value.ndim == 0 else value
 
 
+@dataclass(frozen=True)
+class _BandWeights:
+    """The weightings of the indices at a set of band centres in one direction (read-only arrays)."""
+
+    centre_hz: np.ndarray
+    sperling: np.ndarray
+    factor: np.ndarray
+    iso1974_bands: np.ndarray
+    iso1974: np.ndarray
+    janeway_bands: np.ndarray
+    janeway_g: np.ndarray
+
+
+@functools.lru_cache(maxsize=16)
+def _band_weights_of(key: bytes, direction: str) -> _BandWeights:
+    f = np.frombuffer(key)
+    sperling = sperling_weighting(f, direction)  # an unknown direction is an InputError here
+    iso = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
+    lo, hi = JANEWAY_RANGE_HZ[direction]
+    janeway = (f >= lo * 0.99) & (f <= hi * 1.01)
+    out = _BandWeights(f, sperling, sperling_factor(f, direction), iso, iso1974_weighting(f[iso], direction),
+                       janeway, janeway_limit_g(f[janeway], direction))
+    for a in out.__dict__.values():
+        a.flags.writeable = False
+    return out
+
+
+def _band_weights(centre_hz: np.ndarray, direction: str) -> _BandWeights:
+    """Sperling's B and F, the ISO 2631 (1974) weighting and Janeway's limit at the band centres [Hz], with the
+    bands each index reads, computed once per set of centres and direction (the last few are kept)."""
+    return _band_weights_of(np.ascontiguousarray(centre_hz, dtype=float).tobytes(), direction)
+
+
 def wz_report(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
     """The report's Wz from third-octave rms accelerations.
 
@@ -96,7 +129,7 @@ def wz_report(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> 
     ----------
     Report sec. 2.7; constant :data:`ipeep.ride.weighting.WZ_REPORT_CONSTANT`.
     """
-    b = sperling_weighting(centre_hz, direction)
+    b = _band_weights(centre_hz, direction).sperling
     return _scalar(WZ_REPORT_CONSTANT * np.sum((b * np.asarray(band_rms_g)) ** 2, axis=-1) ** 0.15)
 
 
@@ -111,18 +144,16 @@ def wz_sperling(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -
     Sperling (1968), report ref. 4.
     """
     b_cm = 100.0 * G0_M_PER_S2 * math.sqrt(2.0) * np.asarray(band_rms_g)
-    f = np.asarray(centre_hz)
-    total = np.sum(SPERLING_CLASSIC_CONSTANT**10 * b_cm**3 * sperling_factor(f, direction) / f, axis=-1)
+    w = _band_weights(centre_hz, direction)
+    total = np.sum(SPERLING_CLASSIC_CONSTANT**10 * b_cm**3 * w.factor / w.centre_hz, axis=-1)
     return _scalar(total**0.1)
 
 
 def iso1974_weighted_g(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
     """ISO 2631 (1974) overall weighted acceleration :math:`A_{iso} = \\sqrt{\\sum_i (C_i A_i)^2}` [g rms],
     over the standard's 1-80 Hz bands (report sec. 2.7); bands on the last axis."""
-    f = np.asarray(centre_hz)
-    inside = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
-    c = iso1974_weighting(f[inside], direction)
-    return _scalar(np.sqrt(np.sum((c * np.asarray(band_rms_g)[..., inside]) ** 2, axis=-1)))
+    w = _band_weights(centre_hz, direction)
+    return _scalar(np.sqrt(np.sum((w.iso1974 * np.asarray(band_rms_g)[..., w.iso1974_bands]) ** 2, axis=-1)))
 
 
 def reduced_comfort_time_h(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
@@ -137,9 +168,8 @@ def reduced_comfort_time_h(band_rms_g: np.ndarray, centre_hz: np.ndarray, direct
     Report sec. 2.7.
     """
     dt, n = ISO1974_RC_TIME[direction]
-    f = np.asarray(centre_hz)
-    inside = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
-    worst = np.max(iso1974_weighting(f[inside], direction) * np.asarray(band_rms_g)[..., inside], axis=-1)
+    w = _band_weights(centre_hz, direction)
+    worst = np.max(w.iso1974 * np.asarray(band_rms_g)[..., w.iso1974_bands], axis=-1)
     return _scalar(np.where(worst > 0, dt / np.where(worst > 0, worst, 1.0) ** n, math.inf))
 
 
@@ -221,10 +251,8 @@ def janeway_ok(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) ->
     - Janeway's limits were set for single sinusoids (sec. 2.7): each third-octave band is compared on its
       own, the broad-band sum is not.
     """
-    lo, hi = JANEWAY_RANGE_HZ[direction]
-    f = np.asarray(centre_hz)
-    inside = (f >= lo * 0.99) & (f <= hi * 1.01)
-    return _scalar(np.all(np.asarray(band_rms_g)[..., inside] <= janeway_limit_g(f[inside], direction), axis=-1))
+    w = _band_weights(centre_hz, direction)
+    return _scalar(np.all(np.asarray(band_rms_g)[..., w.janeway_bands] <= w.janeway_g, axis=-1))
 
 
 # ---------------------------------------------------------------------------------------------- results

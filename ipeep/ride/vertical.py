@@ -19,6 +19,8 @@ table 8-1 (free-free beam, :math:`\\beta_1 L = 4.73004`).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ipeep.ride.params import RideParams
@@ -40,6 +42,17 @@ def bending_shape(x_m: np.ndarray | float, length_m: float) -> np.ndarray:
     xi = np.asarray(x_m, dtype=float) / length_m + 0.5
     bx = BETA1 * xi
     return np.cosh(bx) + np.cos(bx) - SIGMA1 * (np.sinh(bx) + np.sin(bx))
+
+
+@functools.lru_cache(maxsize=64)
+def modal_mass_fraction(length_m: float) -> float:
+    """Modal mass of the bending mode per unit carbody mass [-] (1 for the exact shape; the trapezoidal rule
+    on 2,001 points, computed once per length).
+
+    .. math:: \\frac{M_q}{m_c} = \\frac{1}{L}\\int_{-L/2}^{L/2} \\phi(x)^2\\, dx
+    """
+    xi = np.linspace(-0.5, 0.5, 2001) * length_m
+    return float(np.trapezoid(bending_shape(xi, length_m) ** 2, xi) / length_m)
 
 
 def vertical_system(p: RideParams) -> LinearSystem:
@@ -88,9 +101,7 @@ def vertical_system(p: RideParams) -> LinearSystem:
               "front_truck": p.truck_frame_mass_kg, "rear_truck": p.truck_frame_mass_kg,
               "front_unsprung": 2 * p.wheelset_mass_kg}
     if "bending" in idx:
-        xi = np.linspace(-0.5, 0.5, 2001) * p.carbody_length_m
-        modal_mass = p.carbody_mass_kg * float(np.trapezoid(bending_shape(xi, p.carbody_length_m) ** 2, xi)
-                                               / p.carbody_length_m)
+        modal_mass = p.carbody_mass_kg * modal_mass_fraction(p.carbody_length_m)
         wb = 2 * np.pi * p.bending_frequency_hz
         masses["bending"] = modal_mass
         elements.append(Element(unit(n, idx["bending"]), no_input,
