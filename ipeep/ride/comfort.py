@@ -533,6 +533,7 @@ def _points(p: RideParams, f: np.ndarray, vs: LinearSystem, vertical_dofs: Seque
     """:func:`point_receptances` from the receptances ``xv`` (n_dof, 2, n_freq) of the vertical DOFs
     ``vertical_dofs`` and ``xl`` (n_dof, 4, n_freq) of the lateral DOFs ``lateral_dofs``."""
     w2 = (2 * np.pi * f) ** 2
+    minus_w2 = (-w2).astype(complex)  # -omega^2 as complex: the same products, without a cast per element
     names = list(vs.dof_names)
     rows_v = np.array([vertical_displacement_row(vs, x, p.carbody_length_m) for x, _, _ in points])
     rows_l = np.array([lateral_displacement_row(x, h, p) for x, _, h in points])
@@ -542,9 +543,10 @@ def _points(p: RideParams, f: np.ndarray, vs: LinearSystem, vertical_dofs: Seque
     rolls, sensed = {}, {}
     for name, (inputs, scale) in {"alignment": (slice(0, None, 2), 1.0),
                                   "cross_level": (slice(1, None, 2), 2 * p.half_contact_spacing_m)}.items():
-        rolls[name] = roll[inputs] / scale
-        sensed[name] = (-w2 * lateral[inputs] + p.gravity_m_per_s2 * roll[inputs, None, :]) / scale
-    return PointReceptances(-w2 * vertical, rolls, sensed,
+        # x / scale as x * (1/scale): numpy divides a complex by a real through its reciprocal, the same bits
+        rolls[name] = roll[inputs] * (1.0 / scale)
+        sensed[name] = (minus_w2 * lateral[inputs] + p.gravity_m_per_s2 * roll[inputs, None, :]) * (1.0 / scale)
+    return PointReceptances(minus_w2 * vertical, rolls, sensed,
                             -w2[None, :] * np.array([pt[1] for pt in points])[:, None])
 
 

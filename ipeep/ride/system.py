@@ -116,7 +116,8 @@ class LinearSystem:
         and back-substitution in the reverse order gives :math:`X_d = (F_d - \\sum_j A_{dj} X_j)/A_{dd}`,
         for the requested DOFs only. Where a pivot falls below :data:`PIVOT_TOLERANCE` times the magnitude of
         its diagonal's terms (a DOF near the resonance of its own stages with the others held, undamped or
-        nearly so), that frequency is solved again by LAPACK with partial pivoting (:meth:`dense_receptance`).
+        nearly so), or a result is not finite, that frequency is solved again by LAPACK with partial pivoting
+        (:meth:`dense_receptance`).
 
         Parameters
         ----------
@@ -151,43 +152,40 @@ class LinearSystem:
         stiffness, damping, inertia = self._diagonal_terms()
         w2 = omega**2
         steps, doubtful = [], np.zeros(f.size, dtype=bool)
-        for d in elimination_order(set(a), nd, last=wanted):
-            pivot = a.pop((d, d))
-            magnitude = pivot.real**2 + pivot.imag**2
-            size = damping[d] * omega
-            size += stiffness[d]
-            size += inertia[d] * w2
-            size *= PIVOT_TOLERANCE
-            doubtful |= magnitude < np.square(size, out=size)
-            # 1/A_dd = conj(A_dd)/|A_dd|^2 (a zero pivot is flagged above and solved again below)
-            inverse = np.empty_like(pivot)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                np.divide(pivot.real, magnitude, out=inverse.real)
-                np.divide(pivot.imag, magnitude, out=inverse.imag)
-            np.negative(inverse.imag, out=inverse.imag)
-            column = {i: a.pop(key) for i in range(nd) if (key := (min(i, d), max(i, d))) in a}
-            force = rhs.pop(d, {})
-            neighbours = sorted(column)
-            for k, i in enumerate(neighbours):
-                ratio = column[i] * inverse
-                for j in neighbours[k:]:
-                    _subtract(a, (i, j), ratio * column[j])
-                row = rhs.setdefault(i, {})
-                for c, value in force.items():
-                    _subtract(row, c, ratio * value)
-            steps.append((d, inverse, column, force))
-        # back-substitution for the wanted DOFs, eliminated last: their neighbours are wanted DOFs too
         out = np.zeros((len(wanted), len(self.input_names), f.size), dtype=complex)
-        x: dict[int, dict[int, np.ndarray]] = {}
-        for d, inverse, column, force in reversed(steps[len(steps) - len(wanted):]):
-            xd = x[d] = {}
-            for c in sorted(set(force).union(*(x[j] for j in column))):
-                total = force.get(c)
-                for j, value in column.items():
-                    if c in x[j]:
-                        term = value * x[j][c]
-                        total = -term if total is None else np.subtract(total, term, out=term)
-                xd[c] = np.multiply(total, inverse, out=out[wanted.index(d), c])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # flagged below, solved again
+            for d in elimination_order(set(a), nd, last=wanted):
+                pivot = a.pop((d, d))
+                magnitude = pivot.real**2 + pivot.imag**2
+                size = damping[d] * omega
+                size += stiffness[d]
+                size += inertia[d] * w2
+                size *= PIVOT_TOLERANCE
+                doubtful |= magnitude < np.square(size, out=size)
+                inverse = 1.0 / pivot
+                column = {i: a.pop(key) for i in range(nd) if (key := (min(i, d), max(i, d))) in a}
+                force = rhs.pop(d, {})
+                neighbours = sorted(column)
+                for k, i in enumerate(neighbours):
+                    ratio = column[i] * inverse
+                    for j in neighbours[k:]:
+                        _subtract(a, (i, j), ratio * column[j])
+                    row = rhs.setdefault(i, {})
+                    for c, value in force.items():
+                        _subtract(row, c, ratio * value)
+                steps.append((d, inverse, column, force))
+            # back-substitution for the wanted DOFs, eliminated last: their neighbours are wanted DOFs too
+            x: dict[int, dict[int, np.ndarray]] = {}
+            for d, inverse, column, force in reversed(steps[len(steps) - len(wanted):]):
+                xd = x[d] = {}
+                for c in sorted(set(force).union(*(x[j] for j in column))):
+                    total = force.get(c)
+                    for j, value in column.items():
+                        if c in x[j]:
+                            term = value * x[j][c]
+                            total = -term if total is None else np.subtract(total, term, out=term)
+                    xd[c] = np.multiply(total, inverse, out=out[wanted.index(d), c])
+        doubtful |= ~np.all(np.isfinite(out), axis=(0, 1))
         if np.any(doubtful):
             at = np.flatnonzero(doubtful)
             out[:, :, at] = self.dense_receptance(f[at])[:, wanted, :].transpose(1, 2, 0)
