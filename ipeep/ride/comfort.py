@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from ipeep.errors import InputError
-from ipeep.ride.bands import Bands, band_mean_squares, third_octave_bands, trapezoid_weights
+from ipeep.ride.bands import BandReader, Bands, third_octave_bands, trapezoid_weights
 from ipeep.ride.lateral import DOFS as LATERAL_DOFS
 from ipeep.ride.lateral import lateral_displacement_row, lateral_system
 from ipeep.ride.params import RideParams, corridor_track_values, ride_params_from_model
@@ -77,6 +77,39 @@ def _scalar(value):
     return value.item() if isinstance(value, np.ndarray) and value.ndim == 0 else value
 
 
+@dataclass(frozen=True)
+class _BandWeights:
+    """The weightings of the indices at a set of band centres in one direction (read-only arrays)."""
+
+    centre_hz: np.ndarray
+    sperling: np.ndarray
+    factor: np.ndarray
+    iso1974_bands: np.ndarray
+    iso1974: np.ndarray
+    janeway_bands: np.ndarray
+    janeway_g: np.ndarray
+
+
+@functools.lru_cache(maxsize=16)
+def _band_weights_of(key: bytes, direction: str) -> _BandWeights:
+    f = np.frombuffer(key)
+    sperling = sperling_weighting(f, direction)  # an unknown direction is an InputError here
+    iso = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
+    lo, hi = JANEWAY_RANGE_HZ[direction]
+    janeway = (f >= lo * 0.99) & (f <= hi * 1.01)
+    out = _BandWeights(f, sperling, sperling_factor(f, direction), iso, iso1974_weighting(f[iso], direction),
+                       janeway, janeway_limit_g(f[janeway], direction))
+    for a in out.__dict__.values():
+        a.flags.writeable = False
+    return out
+
+
+def _band_weights(centre_hz: np.ndarray, direction: str) -> _BandWeights:
+    """Sperling's B and F, the ISO 2631 (1974) weighting and Janeway's limit at the band centres [Hz], with the
+    bands each index reads, computed once per set of centres and direction (the last few are kept)."""
+    return _band_weights_of(np.ascontiguousarray(centre_hz, dtype=float).tobytes(), direction)
+
+
 def wz_report(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
     """The report's Wz from third-octave rms accelerations.
 
@@ -96,7 +129,7 @@ def wz_report(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> 
     ----------
     Report sec. 2.7; constant :data:`ipeep.ride.weighting.WZ_REPORT_CONSTANT`.
     """
-    b = sperling_weighting(centre_hz, direction)
+    b = _band_weights(centre_hz, direction).sperling
     return _scalar(WZ_REPORT_CONSTANT * np.sum((b * np.asarray(band_rms_g)) ** 2, axis=-1) ** 0.15)
 
 
@@ -111,18 +144,16 @@ def wz_sperling(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -
     Sperling (1968), report ref. 4.
     """
     b_cm = 100.0 * G0_M_PER_S2 * math.sqrt(2.0) * np.asarray(band_rms_g)
-    f = np.asarray(centre_hz)
-    total = np.sum(SPERLING_CLASSIC_CONSTANT**10 * b_cm**3 * sperling_factor(f, direction) / f, axis=-1)
+    w = _band_weights(centre_hz, direction)
+    total = np.sum(SPERLING_CLASSIC_CONSTANT**10 * b_cm**3 * w.factor / w.centre_hz, axis=-1)
     return _scalar(total**0.1)
 
 
 def iso1974_weighted_g(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
     """ISO 2631 (1974) overall weighted acceleration :math:`A_{iso} = \\sqrt{\\sum_i (C_i A_i)^2}` [g rms],
     over the standard's 1-80 Hz bands (report sec. 2.7); bands on the last axis."""
-    f = np.asarray(centre_hz)
-    inside = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
-    c = iso1974_weighting(f[inside], direction)
-    return _scalar(np.sqrt(np.sum((c * np.asarray(band_rms_g)[..., inside]) ** 2, axis=-1)))
+    w = _band_weights(centre_hz, direction)
+    return _scalar(np.sqrt(np.sum((w.iso1974 * np.asarray(band_rms_g)[..., w.iso1974_bands]) ** 2, axis=-1)))
 
 
 def reduced_comfort_time_h(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) -> float | np.ndarray:
@@ -137,9 +168,8 @@ def reduced_comfort_time_h(band_rms_g: np.ndarray, centre_hz: np.ndarray, direct
     Report sec. 2.7.
     """
     dt, n = ISO1974_RC_TIME[direction]
-    f = np.asarray(centre_hz)
-    inside = (f >= ISO1974_RANGE_HZ[0] * 0.99) & (f <= ISO1974_RANGE_HZ[1] * 1.01)
-    worst = np.max(iso1974_weighting(f[inside], direction) * np.asarray(band_rms_g)[..., inside], axis=-1)
+    w = _band_weights(centre_hz, direction)
+    worst = np.max(w.iso1974 * np.asarray(band_rms_g)[..., w.iso1974_bands], axis=-1)
     return _scalar(np.where(worst > 0, dt / np.where(worst > 0, worst, 1.0) ** n, math.inf))
 
 
@@ -221,10 +251,8 @@ def janeway_ok(band_rms_g: np.ndarray, centre_hz: np.ndarray, direction: str) ->
     - Janeway's limits were set for single sinusoids (sec. 2.7): each third-octave band is compared on its
       own, the broad-band sum is not.
     """
-    lo, hi = JANEWAY_RANGE_HZ[direction]
-    f = np.asarray(centre_hz)
-    inside = (f >= lo * 0.99) & (f <= hi * 1.01)
-    return _scalar(np.all(np.asarray(band_rms_g)[..., inside] <= janeway_limit_g(f[inside], direction), axis=-1))
+    w = _band_weights(centre_hz, direction)
+    return _scalar(np.all(np.asarray(band_rms_g)[..., w.janeway_bands] <= w.janeway_g, axis=-1))
 
 
 # ---------------------------------------------------------------------------------------------- results
@@ -331,10 +359,17 @@ class VehicleTransfer:
 
 @dataclass(frozen=True)
 class _Grid:
-    """What every evaluation on one frequency grid shares, whatever the vehicle and speed (read-only arrays)."""
+    """What every evaluation on one frequency grid shares, whatever the vehicle and speed (read-only arrays):
+    the trapezoid weights and the ISO weightings."""
 
+    key: bytes
     trapezoid: np.ndarray
     weightings: dict[str, np.ndarray]
+
+    @property
+    def bands(self) -> tuple[Bands, BandReader]:
+        """The third-octave bands the grid covers (:func:`_prepare`) and their reader (computed once)."""
+        return _bands_of(self.key)
 
 
 @functools.lru_cache(maxsize=8)
@@ -343,12 +378,51 @@ def _grid_of(key: bytes) -> _Grid:
     arrays = [trapezoid_weights(f), *(frequency_weighting(f, name) for name in ISO_WEIGHTINGS)]
     for a in arrays:
         a.flags.writeable = False
-    return _Grid(arrays[0], dict(zip(ISO_WEIGHTINGS, arrays[1:], strict=True)))
+    return _Grid(key, arrays[0], dict(zip(ISO_WEIGHTINGS, arrays[1:], strict=True)))
+
+
+@functools.lru_cache(maxsize=8)
+def _bands_of(key: bytes) -> tuple[Bands, BandReader]:
+    f = np.frombuffer(key)
+    bands = third_octave_bands(max(0.5, f[0] * 10 ** (1 / 20)), min(80.0, f[-1] * 10 ** (-1 / 20)))
+    return bands, BandReader(f, bands)
 
 
 def _grid(frequency_hz: np.ndarray) -> _Grid:
-    """The trapezoid weights and ISO weightings of a grid, computed once per grid (the last few are kept)."""
+    """What a grid's evaluations share (:class:`_Grid`), computed once per grid (the last few are kept)."""
     return _grid_of(np.ascontiguousarray(frequency_hz, dtype=float).tobytes())
+
+
+class _Same:
+    """A key that matches only the very object it holds (and keeps it alive while it is cached)."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: Any):
+        self.value = value
+
+    def __hash__(self) -> int:
+        return id(self.value)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Same) and other.value is self.value
+
+
+@functools.lru_cache(maxsize=8)
+def _inputs_of(spectrum: _Same, grid_key: bytes, speeds: tuple[float, ...]) -> dict[str, np.ndarray]:
+    f, v = np.frombuffer(grid_key), np.array(speeds)
+    inputs = {c: spectrum.value.temporal_psd(c, f, v) for c in ("surface", "alignment", "cross_level")}
+    for a in inputs.values():
+        a.flags.writeable = False
+    return inputs
+
+
+def _track_inputs(spectrum: TrackSpectrum, grid: _Grid, speeds_m_per_s: np.ndarray) -> dict[str, np.ndarray]:
+    """The temporal track PSDs (n_speed, n_freq) [m^2/Hz] of the three components at the speeds
+    (:meth:`ipeep.ride.track.TrackSpectrum.temporal_psd`): they depend on the spectrum, grid and speeds only,
+    so the vehicles of a train rated at the same speeds share them (the last few are kept, read-only; a spectrum
+    is immutable, and is matched by identity)."""
+    return _inputs_of(_Same(spectrum), grid.key, tuple(speeds_m_per_s.tolist()))
 
 
 def vehicle_transfer(params: RideParams, frequency_hz: np.ndarray) -> VehicleTransfer:
@@ -395,23 +469,23 @@ def acceleration_transfer(tr: VehicleTransfer, speed_m_per_s: float | np.ndarray
     Report appendix D.2 (chordal transfer, rear-truck phase shift).
     """
     p = tr.params
-    e = truck_input_factors(tr.frequency_hz, speed_m_per_s, p.truck_centres_m, p.truck_wheelbase_m)
+    e = np.moveaxis(truck_input_factors(tr.frequency_hz, speed_m_per_s, p.truck_centres_m, p.truck_wheelbase_m),
+                    -1, 0)
     rec = point_receptances(tr, [(x_m, y_m, height_m)])
-    e1 = e[..., None, :, :]
-    surface = _combine(rec.vertical, e1)[..., 0, :]
+    surface = _combine(rec.vertical[:, 0], e)
     out = {"surface": (surface, np.zeros_like(surface))}
     for c in ("alignment", "cross_level"):
-        out[c] = (rec.vertical_per_roll[0] * _combine(rec.roll[c], e), _combine(rec.lateral[c], e1)[..., 0, :])
+        out[c] = (rec.vertical_per_roll[0] * _combine(rec.roll[c], e), _combine(rec.lateral[c][:, 0], e))
     return out
 
 
 @dataclass(frozen=True)
 class PointReceptances:
     """Carbody accelerations at output points per unit track input at the front and rear truck, before the
-    chordal transfer and rear-truck phase of a speed: arrays (..., n_freq, 2) over (front, rear), complex.
+    chordal transfer and rear-truck phase of a speed: arrays (2, ..., n_freq) over (front, rear), complex.
 
-    ``vertical`` (n_point, n_freq, 2) from surface; ``roll`` {alignment, cross_level: (n_freq, 2)} the carbody
-    roll angle (the same at every point); ``lateral`` {alignment, cross_level: (n_point, n_freq, 2)} the sensed
+    ``vertical`` (2, n_point, n_freq) from surface; ``roll`` {alignment, cross_level: (2, n_freq)} the carbody
+    roll angle (the same at every point); ``lateral`` {alignment, cross_level: (2, n_point, n_freq)} the sensed
     lateral acceleration :math:`\\ddot y + g_0 \\phi_c`; ``vertical_per_roll`` (n_point, n_freq) the
     vertical acceleration per unit roll at each point's offset, :math:`-\\omega^2 y`.
     """
@@ -420,6 +494,11 @@ class PointReceptances:
     roll: dict[str, np.ndarray]
     lateral: dict[str, np.ndarray]
     vertical_per_roll: np.ndarray
+
+
+CARBODY_DOFS = {"vertical": ("bounce", "pitch", "bending"), "lateral": ("lateral", "roll", "yaw")}
+"""The DOFs a carbody point moves with (:func:`ipeep.ride.vertical.vertical_displacement_row`,
+:func:`ipeep.ride.lateral.lateral_displacement_row`); the truck and suspended-mass DOFs only act through them."""
 
 
 def point_receptances(tr: VehicleTransfer, points: Sequence[tuple[float, float, float]]) -> PointReceptances:
@@ -435,57 +514,84 @@ def point_receptances(tr: VehicleTransfer, points: Sequence[tuple[float, float, 
     ----------
     Report appendix D.2.
     """
-    p = tr.params
-    n_freq, n_point = tr.frequency_hz.size, len(points)
-    w2 = (2 * np.pi * tr.frequency_hz) ** 2
+    return _points(tr.params, tr.frequency_hz, tr.vertical_system, tr.vertical_system.dof_names,
+                   tr.vertical.transpose(1, 2, 0), LATERAL_DOFS, tr.lateral.transpose(1, 2, 0), points)
 
-    def at_points(receptance: np.ndarray, rows: list[np.ndarray]) -> np.ndarray:
-        # (n_point, n_freq, n_input): the sum over the DOFs, in numpy's own loops (a threaded BLAS call on
-        # operands this small costs more than it saves on a busy machine)
-        # (DOFs no point moves with, e.g. the trucks', are skipped: they would add zeros)
-        weights = np.array(rows)
-        out = np.zeros((n_point, n_freq, receptance.shape[2]), dtype=complex)
-        for d in np.flatnonzero(np.any(weights != 0, axis=0)):
-            out += weights[:, d, None, None] * receptance[None, :, d, :]
-        return out
 
-    vertical = at_points(tr.vertical, [vertical_displacement_row(tr.vertical_system, x, p.carbody_length_m)
-                                       for x, _, _ in points])
-    lateral = at_points(tr.lateral, [lateral_displacement_row(x, h, p) for x, _, h in points])
-    roll = tr.lateral[:, LATERAL_DOFS.index("roll"), :]
+def _carbody_points(p: RideParams, f: np.ndarray, points: Sequence[tuple[float, float, float]]) -> PointReceptances:
+    """:func:`point_receptances` of the vehicle ``p``, solving both models for the carbody DOFs only."""
+    vs, ls = vertical_system(p), lateral_system(p)
+    vertical = [d for d in vs.dof_names if d in CARBODY_DOFS["vertical"]]
+    lateral = list(CARBODY_DOFS["lateral"])
+    return _points(p, f, vs, vertical, vs.receptance(f, vertical).transpose(1, 2, 0), lateral,
+                   ls.receptance(f, lateral).transpose(1, 2, 0), points)
+
+
+def _points(p: RideParams, f: np.ndarray, vs: LinearSystem, vertical_dofs: Sequence[str], xv: np.ndarray,
+            lateral_dofs: Sequence[str], xl: np.ndarray, points: Sequence[tuple[float, float, float]]
+            ) -> PointReceptances:
+    """:func:`point_receptances` from the receptances ``xv`` (n_dof, 2, n_freq) of the vertical DOFs
+    ``vertical_dofs`` and ``xl`` (n_dof, 4, n_freq) of the lateral DOFs ``lateral_dofs``."""
+    w2 = (2 * np.pi * f) ** 2
+    minus_w2 = (-w2).astype(complex)  # -omega^2 as complex: the same products, without a cast per element
+    names = list(vs.dof_names)
+    rows_v = np.array([vertical_displacement_row(vs, x, p.carbody_length_m) for x, _, _ in points])
+    rows_l = np.array([lateral_displacement_row(x, h, p) for x, _, h in points])
+    vertical = _at_points(rows_v[:, [names.index(d) for d in vertical_dofs]], xv)
+    lateral = _at_points(rows_l[:, [LATERAL_DOFS.index(d) for d in lateral_dofs]], xl)
+    roll = xl[list(lateral_dofs).index("roll")]
     rolls, sensed = {}, {}
-    for name, (inputs, scale) in {"alignment": ([0, 2], 1.0),
-                                  "cross_level": ([1, 3], 2 * p.half_contact_spacing_m)}.items():
-        rolls[name] = roll[:, inputs] / scale
-        sensed[name] = (-w2[:, None] * lateral[..., inputs] + p.gravity_m_per_s2 * roll[:, inputs]) / scale
-    return PointReceptances(-w2[:, None] * vertical, rolls, sensed,
+    for name, (inputs, scale) in {"alignment": (slice(0, None, 2), 1.0),
+                                  "cross_level": (slice(1, None, 2), 2 * p.half_contact_spacing_m)}.items():
+        # x / scale as x * (1/scale): numpy divides a complex by a real through its reciprocal, the same bits
+        rolls[name] = roll[inputs] * (1.0 / scale)
+        sensed[name] = (minus_w2 * lateral[inputs] + p.gravity_m_per_s2 * roll[inputs, None, :]) * (1.0 / scale)
+    return PointReceptances(minus_w2 * vertical, rolls, sensed,
                             -w2[None, :] * np.array([pt[1] for pt in points])[:, None])
 
 
+def _at_points(rows: np.ndarray, receptance: np.ndarray) -> np.ndarray:
+    """The displacements :math:`r^T X` of points, (n_input, n_point, n_freq), from their rows (n_point, n_dof)
+    and the receptances (n_dof, n_input, n_freq): one real matrix product over the real and imaginary parts."""
+    n_dof, n_input, n_freq = receptance.shape
+    parts = np.ascontiguousarray(receptance).view(float).reshape(n_dof, 2 * n_input * n_freq)
+    return (rows @ parts).view(complex).reshape(rows.shape[0], n_input, n_freq).transpose(1, 0, 2)
+
+
 def _combine(front_rear: np.ndarray, e: np.ndarray) -> np.ndarray:
-    """:math:`H_f E + H_r E^*`: a receptance pair (..., 2) under the truck input factors ``e`` (..., 2)."""
-    return front_rear[..., 0] * e[..., 0] + front_rear[..., 1] * e[..., 1]
+    """:math:`H_f E + H_r E^*`: a receptance pair (2, ...) under the truck input factors ``e`` (2, ...)."""
+    return front_rear[0] * e[0] + front_rear[1] * e[1]
 
 
-def _response_psds(rec: PointReceptances, e: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
+def _abs2(z: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """:math:`|z|^2 = \\Re(z)^2 + \\Im(z)^2` into the real array ``out``."""
+    np.multiply(z.real, z.real, out=out)
+    out += z.imag * z.imag
+    return out
+
+
+def _response_psds(rec: PointReceptances, phase: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
     """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at one speed: the mean-square sum over the track
     components (no cross spectra, report D.2).
 
-    .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f)
+    .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f), \\qquad
+              |H_{a,c}|^2 = |H_f E + H_r E^*|^2 = |H_f + H_r e^{-j 2\\pi L_T/\\lambda}|^2 E^2
 
-    ``e`` holds the truck input factors (n_freq, 2) and ``inputs`` the temporal track PSDs (n_freq,) at the
-    speed; the PSDs are written to ``out`` (2, n_point, n_freq), vertical then lateral.
+    ``phase`` holds the rear-truck phase factor (n_freq,) and ``inputs`` the temporal track PSDs times the
+    squared chordal transfer :math:`E^2 P_{in,c}` (n_freq,) at the speed; the PSDs are written to ``out``
+    (2, n_point, n_freq), vertical then lateral.
     """
     sv, sl = out
-    np.multiply(np.abs(_combine(rec.vertical, e)) ** 2, inputs["surface"], out=sv)
+    scratch = np.empty(sv.shape)
+    np.multiply(_abs2(rec.vertical[1] * phase + rec.vertical[0], sv), inputs["surface"], out=sv)
     roll2 = rec.vertical_per_roll**2
+    roll = np.empty(phase.shape)
     for k, c in enumerate(("alignment", "cross_level")):
-        sv += roll2 * (np.abs(_combine(rec.roll[c], e)) ** 2 * inputs[c])
-        sensed = np.abs(_combine(rec.lateral[c], e)) ** 2 * inputs[c]
-        if k == 0:
-            sl[...] = sensed
-        else:
-            sl += sensed
+        _abs2(rec.roll[c][1] * phase + rec.roll[c][0], roll)
+        sv += roll2 * (roll * inputs[c])
+        target = sl if k == 0 else scratch
+        np.multiply(_abs2(rec.lateral[c][1] * phase + rec.lateral[c][0], target), inputs[c], out=target)
+    sl += scratch
 
 
 def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: float) -> dict[str, tuple]:
@@ -500,7 +606,7 @@ def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: 
             "seat": (seat_x, seat_offset_m, p.seat_height)}
 
 
-def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_per_s: Sequence[float],
+def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, speeds_m_per_s: Sequence[float],
               positions: Sequence[str], seat_x_m: float | None, seat_offset_m: float, wz_form: str,
               bands: Bands) -> list[RideResult]:
     """Responses and indices at every speed and position, batched: arrays (speed, position, frequency)."""
@@ -508,21 +614,25 @@ def _evaluate(name: str, tr: VehicleTransfer, spectrum: TrackSpectrum, speeds_m_
         if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
             raise InputError(f"speed must be positive and finite, got {speed!r} m/s", field="speed")
     v = np.array(speeds_m_per_s, dtype=float)
-    f, p = tr.frequency_hz, tr.params
     grid = _grid(f)
-    inputs = {c: spectrum.temporal_psd(c, f, v) for c in ("surface", "alignment", "cross_level")}
+    reader = grid.bands[1]
     coords = _position_coordinates(p, seat_x_m, seat_offset_m)
-    e = truck_input_factors(f, v, p.truck_centres_m, p.truck_wheelbase_m)
-    rec = point_receptances(tr, [coords[pos] for pos in positions])
+    rec = _carbody_points(p, f, [coords[pos] for pos in positions])
+    # the truck input factors E = cos(pi b / lambda) and E* = E exp(-j 2 pi L_T / lambda): the squared chordal
+    # transfer goes with the input PSDs, the rear-truck phase with the receptances
+    wavenumber = f[None, :] / v[:, None]
+    chord2 = np.cos(np.pi * p.truck_wheelbase_m * wavenumber) ** 2
+    phase = np.exp(-2j * np.pi * p.truck_centres_m * wavenumber)
+    inputs = {c: psd * chord2 for c, psd in _track_inputs(spectrum, grid, v).items()}
     # vertical and lateral stacked on a first axis of two: (direction, speed, position, frequency); the spectra
     # and band mean squares one speed at a time, so that the (position, frequency) arrays stay in cache
     g2 = G0_M_PER_S2**2
     responses, psds = np.empty((2, 2, v.size, len(positions), f.size))
     band_ms = np.empty((2, v.size, len(positions), bands.centre_hz.size))
     for i in range(v.size):
-        _response_psds(rec, e[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
+        _response_psds(rec, phase[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
         np.divide(responses[:, i], g2, out=psds[:, i])
-        band_ms[:, i] = band_mean_squares(f, psds[:, i], bands)
+        band_ms[:, i] = reader(psds[:, i])
     sv, sl = responses
     psd_v, psd_l = psds
     bv, bl = np.sqrt(band_ms)
@@ -574,8 +684,7 @@ def _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
         raise InputError(f"unknown position(s) {unknown}; expected some of {', '.join(POSITIONS)}", field="positions")
     if wz_form not in ("report", "sperling"):
         raise InputError(f"wz_form must be 'report' or 'sperling', got {wz_form!r}", field="wz_form")
-    bands = third_octave_bands(max(0.5, f[0] * 10 ** (1 / 20)), min(80.0, f[-1] * 10 ** (-1 / 20)))
-    return name, params, f, bands
+    return name, params, f, _grid(f).bands[0]
 
 
 def _track(track, corridor) -> TrackSpectrum:
@@ -627,8 +736,8 @@ def ride_quality(vehicle, speed_m_per_s: float, track: str | TrackSpectrum | Non
     Report sec. 2.7, appendix D (flow chart figure D-4).
     """
     name, params, f, bands = _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
-    return _evaluate(name, vehicle_transfer(params, f), _track(track, corridor), [speed_m_per_s], positions, seat_x_m,
-                     seat_offset_m, wz_form, bands)[0]
+    return _evaluate(name, params, f, _track(track, corridor), [speed_m_per_s], positions, seat_x_m, seat_offset_m,
+                     wz_form, bands)[0]
 
 
 def ride_sweep(vehicle, speeds_m_per_s: Sequence[float], track: str | TrackSpectrum | None = None, *,
@@ -685,5 +794,5 @@ def ride_sweep(vehicle, speeds_m_per_s: Sequence[float], track: str | TrackSpect
     if len(speeds_m_per_s) == 0:
         raise InputError("give at least one speed", field="speeds")
     name, params, f, bands = _prepare(vehicle, frequencies_hz, positions, wz_form, load_factor, corridor)
-    return _evaluate(name, vehicle_transfer(params, f), _track(track, corridor), speeds_m_per_s, positions, seat_x_m,
-                     seat_offset_m, wz_form, bands)
+    return _evaluate(name, params, f, _track(track, corridor), speeds_m_per_s, positions, seat_x_m, seat_offset_m,
+                     wz_form, bands)
