@@ -10,6 +10,8 @@ vehicles the lowest restrictive speed of each curve is kept, as the program of s
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -406,5 +408,42 @@ def curve_restrictions(trainset: Trainset, corridor: Corridor, **options: Any) -
     ----------
     Report, appendix B, sec. B.5 (the restrictive speeds "punched onto cards ... for use in the TPC").
     """
-    restrictions = _table([trainset], corridor, **options, complete=False).restrictions()
-    return sorted(restrictions, key=lambda r: r.start_m)
+    try:
+        key = _restrictions_key(trainset, corridor, options)
+    except (InputError, TypeError):  # bad options or data: the table names them
+        key = None
+    with _restrictions_lock:
+        held = _restrictions.get(key)
+        if held is not None and held[0] is corridor:
+            _restrictions.move_to_end(key)
+            return list(held[1])
+    restrictions = tuple(sorted(_table([trainset], corridor, **options, complete=False).restrictions(),
+                                key=lambda r: r.start_m))
+    if key is not None:
+        with _restrictions_lock:
+            _restrictions[key] = (corridor, restrictions)
+            while len(_restrictions) > RESTRICTIONS_KEPT:
+                _restrictions.popitem(last=False)
+    return list(restrictions)
+
+
+RESTRICTIONS_KEPT = 32
+"""Restriction profiles :func:`curve_restrictions` keeps (the most recent)."""
+_restrictions: OrderedDict[Any, tuple[Corridor, tuple[SpeedRestriction, ...]]] = OrderedDict()
+_restrictions_lock = threading.Lock()
+
+
+def _restrictions_key(trainset: Trainset, corridor: Corridor, options: dict[str, Any]) -> Any:
+    """What :func:`curve_restrictions` depends on: the corridor object (frozen; each entry holds it, so its id is
+    not reused while kept), the options and, of the trainset, each vehicle type's table entry (label, suspension
+    kind, permitted unbalance) and appendix-B parameters. Trains that differ elsewhere (e.g. in their empty mass
+    or propulsion, as the cases of a sweep do) share the restrictions."""
+    members = _expand([trainset], passive_unbalance_m=options.get("passive_unbalance_m", PASSIVE_UNBALANCE_M),
+                      active_unbalance_m=options.get("active_unbalance_m", ACTIVE_UNBALANCE_M),
+                      permitted_unbalance_m=options.get("permitted_unbalance_m"))
+    load_factor = options.get("load_factor")
+    vehicles = tuple((entry, curve_vehicle_from_model(vehicle, train, load_factor=load_factor)
+                      if entry.has_suspension else None) for entry, vehicle, train in members)
+    key = (id(corridor), vehicles, tuple(sorted(options.items())))
+    hash(key)  # an unhashable option value raises here, where the caller falls back to the table
+    return key

@@ -284,7 +284,7 @@ class CaseCache:
         if found is not None:
             self.computed.move_to_end(key)
             return found
-        if key == run_key(fn, {}):
+        if key == NO_OVERRIDES:
             found = self.baseline[key] = fn(inputs)
             return found
         return self._keep(self.computed, key, fn(inputs))
@@ -296,6 +296,10 @@ def _is_cost_path(path: str) -> bool:
     return parts[0] == "economics" or (parts[:2] == ["trainset", "vehicle_types"] and parts[3:4] == ["cost"])
 
 
+NO_OVERRIDES = "{}"
+"""The :func:`run_key` of the baseline (no overrides)."""
+
+
 def run_key(fn: CaseFunction, overrides: Mapping[str, Any]) -> str:
     """The overrides a case function's results depend on, as canonical JSON.
 
@@ -304,7 +308,7 @@ def run_key(fn: CaseFunction, overrides: Mapping[str, Any]) -> str:
     once per chunk. Any other case function is keyed by all the overrides.
     """
     kept = {p: v for p, v in overrides.items() if not (fn is simulate_case and _is_cost_path(p))}
-    return json.dumps(kept, sort_keys=True, separators=(",", ":"))
+    return json.dumps(kept, sort_keys=True, separators=(",", ":")) if kept else NO_OVERRIDES
 
 
 def _holds_models(value: Any) -> bool:
@@ -361,6 +365,9 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
     built: dict[str, Any] = {}
     for root, model in _MODELS.items():
         choice = overrides.get(root) if root in FILE_AXES else None
+        if choice is None and not by_root[root]:  # the base document as it is
+            built[root] = getattr(context, root)
+            continue
         key = json.dumps([choice, by_root[root]], sort_keys=True)
         cache_key = f"{root}:{key}"
         found = cache.model(cache_key)

@@ -14,9 +14,16 @@ it, each worker paid at its first case what the parent had paid already:
   ``auto`` policy would otherwise load only after some 150,000 nodes in pure Python;
 - the modules the cases use (schemas, performance calculator, curve speeds, economics, the loader's uncertainty
   marks) and the bundled price indices the cost outputs read (:func:`ipeep.economics.prices.price_index`).
+
+Last, everything loaded so far is moved out of the garbage collector's sight (:func:`gc.freeze`): it lives as
+long as the process, and a worker's full collections would otherwise walk it all again (some 180,000 objects,
+about 50 ms each on this machine) and, by writing to each object's header, copy the fork server's memory pages
+into every worker.
 """
 
 from __future__ import annotations
+
+import gc
 
 import ipeep.economics.study  # noqa: F401 - each imported for its side effect: loaded once, before workers fork
 import ipeep.sweep.cases  # noqa: F401
@@ -48,3 +55,4 @@ def warm() -> None:
 
 
 warm()
+gc.freeze()

@@ -6,6 +6,7 @@ import pytest
 
 from ipeep.curves import curve_restrictions, curve_table
 from ipeep.data import path as bundled
+from ipeep.errors import InputError
 from ipeep.io.study import load_study
 
 STUDIES = ["nec", "la-san-diego", "chicago-detroit", "buffalo-new-york"]
@@ -42,12 +43,13 @@ def test_vehicle_speeds_are_worked_out_once_per_vehicle_and_geometry():
         doc["vehicle_types"]["metroliner"]["empty_mass"] = empty
         doc["vehicle_types"]["metroliner"]["suspension"]["carbody_mass"] = carbody
         trains.append(parse(doc, Trainset))
-    table._vehicle_speeds.cache_clear()
     fresh = []
     for t in trains:
         table._vehicle_speeds.cache_clear()
+        table._restrictions.clear()
         fresh.append([r.to_dict() for r in curve_restrictions(t, corridor)])
     table._vehicle_speeds.cache_clear()
+    table._restrictions.clear()
     kept = [[r.to_dict() for r in curve_restrictions(t, corridor)] for t in trains]
     assert kept == fresh
     info = table._vehicle_speeds.cache_info()
@@ -55,3 +57,28 @@ def test_vehicle_speeds_are_worked_out_once_per_vehicle_and_geometry():
     assert fresh[0] != fresh[2]  # the unbalance does change the curve speeds
     one_third = [curve_table(trains[i], corridor).one_third_speed_m_per_s for i in (0, 3)]
     assert (one_third[0] != one_third[1]).all()  # the carbody mass changes the one-third-rule speeds
+
+
+def test_restrictions_are_kept_per_vehicle_parameters_and_corridor_object():
+    """Trains that differ only where the curve speeds do not look (the empty mass) share one restriction profile,
+    equal to the one computed afresh; another corridor object, or other options, get their own."""
+    from ipeep.curves import table
+    from ipeep.io.loader import dump, parse
+    from ipeep.model import Corridor, Trainset
+
+    study = load_study(bundled("studies/nec.yaml"))
+    doc = dump(study.baseline)
+    doc["vehicle_types"]["metroliner"]["empty_mass"] = "90000 kg"
+    heavier = parse(doc, Trainset)
+    table._restrictions.clear()
+    first = curve_restrictions(study.baseline, study.corridor)
+    assert len(table._restrictions) == 1
+    again = curve_restrictions(heavier, study.corridor)
+    assert again == first and again is not first and len(table._restrictions) == 1
+    twin = parse(dump(study.corridor), Corridor)
+    assert curve_restrictions(heavier, twin) == first and len(table._restrictions) == 2
+    strict = curve_restrictions(heavier, twin, limit="strict", permitted_unbalance_m=0.1524)
+    table._restrictions.clear()
+    assert strict == curve_restrictions(heavier, twin, limit="strict", permitted_unbalance_m=0.1524) != first
+    with pytest.raises(InputError, match="permitted_unbalance_m must be zero or positive"):
+        curve_restrictions(heavier, twin, permitted_unbalance_m=-1.0)

@@ -41,6 +41,7 @@ def fake_run(inputs: CaseInputs) -> dict:
 
 def worker_state(context: object, chunk: list) -> list[dict]:
     """A chunk function reporting, from the process that runs it, which first-use costs were paid before it."""
+    import gc
     import sys
 
     from ipeep.tpc import jit
@@ -48,7 +49,8 @@ def worker_state(context: object, chunk: list) -> list[dict]:
 
     return [{"pid": os.getpid(), "registry_built": registry.cache_info().currsize == 1,
              "unit_scales": _unit_scale.cache_info().currsize, "kernels": jit.status(),
-             "curve_table_loaded": "ipeep.curves.table" in sys.modules, "context": context, "chunk": chunk}]
+             "curve_table_loaded": "ipeep.curves.table" in sys.modules, "frozen_objects": gc.get_freeze_count(),
+             "context": context, "chunk": chunk}]
 
 
 def pid_run(inputs: CaseInputs) -> dict:

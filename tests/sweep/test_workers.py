@@ -36,6 +36,7 @@ def test_pool_workers_start_with_units_kernels_and_modules_loaded():
         [state] = next(pool.map_unordered(worker_state, "ctx", [["case"]]))
     assert state["pid"] != os.getpid() and state["context"] == "ctx" and state["chunk"] == ["case"]
     assert state["registry_built"] and state["unit_scales"] >= 50 and state["curve_table_loaded"]
+    assert state["frozen_objects"] > 10_000  # what the fork server loaded is out of the collector's sight
     kernels = state["kernels"]
     assert kernels["compiled"] or kernels["mode"] == "off" or kernels["error"]
 
