@@ -150,15 +150,16 @@ class PoolExecutor(Executor):
         todo = iter(chunks)
         limit = IN_FLIGHT_PER_WORKER * self.workers
         shipped = Shipped.of(context)
+
+        def refill() -> None:
+            for chunk in itertools.islice(todo, max(0, limit - len(pending))):
+                pending.add(self._pool.submit(call_shipped, fn, shipped, chunk))
+
         try:
-            while True:
-                for chunk in todo:
-                    pending.add(self._pool.submit(call_shipped, fn, shipped, chunk))
-                    if len(pending) >= limit:
-                        break
-                if not pending:
-                    return
+            refill()
+            while pending:
                 done, pending = futures.wait(pending, return_when=futures.FIRST_COMPLETED)
+                refill()  # before the caller gets the results: journaling them takes a while (fsync)
                 for future in done:
                     yield future.result()
         finally:
