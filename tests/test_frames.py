@@ -13,7 +13,8 @@ import ipeep
 from ipeep.curves import curve_restrictions, curve_table
 from ipeep.data import bundled_files
 from ipeep.errors import InputError
-from ipeep.frames import energy_flow, resample, unit_of
+from ipeep.frames import resample, unit_of
+from ipeep.tpc.flow import energy_flow
 from ipeep.tpc.run import Trajectory
 
 FILES = bundled_files()

@@ -234,17 +234,60 @@ def figure_jobs(review: Review, units: str) -> list[FigureJob]:
                               f"{CRITICAL_CURVES} most demanding curves at the speeds run (100 % = limit)",
                               "curving_margins",
                               (names, bars)))
-    for k, t in enumerate([t for t in review.trains if t.results.get("ride")]):
-        worst = t.results["ride"]["summary"]["vertical"]["worst_vehicle"]
-        jobs.append(FigureJob("ride", f"ride_{k}",
-                              f"{t.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top speed "
-                              "against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits (figure 2-3)",
-                              "ride_bands", (t.objects["ride_top"],)))
+    jobs += [ride_figure_job(t, k) for k, t in enumerate([t for t in review.trains if t.results.get("ride")])]
     return jobs
 
 
-def _draw(job: FigureJob, pool: FigurePool | None) -> bytes | Future[bytes]:
-    """The job's PNG: drawn here, or queued in the pool's workers."""
+def ride_figure_job(train: TrainReview, k: int) -> FigureJob:
+    """The ride figure of the ``k``-th train with ride results: its worst vehicle's bands at top speed.
+
+    Parameters
+    ----------
+    train : TrainReview
+        A train whose ride step is done.
+    k : int
+        Its place among the review's trains with ride results (the figure's name).
+    """
+    worst = train.results["ride"]["summary"]["vertical"]["worst_vehicle"]
+    return FigureJob("ride", f"ride_{k}",
+                     f"{train.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top speed "
+                     "against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits (figure 2-3)",
+                     "ride_bands", (train.objects["ride_top"],))
+
+
+class FigureStarter:
+    """Starts each train's own figure (its ride bands) in a figure pool as soon as that train's models are
+    done, while the next train's models run: pass it as ``on_train`` to
+    :func:`ipeep.review.process.review_study` and as ``started`` to :func:`build_document`.
+
+    Parameters
+    ----------
+    pool : FigurePool
+        The pool that draws the figures.
+    """
+
+    def __init__(self, pool: FigurePool) -> None:
+        self.pool = pool
+        self.started: dict[str, tuple[FigureJob, Future[bytes]]] = {}
+
+    def __call__(self, train: TrainReview) -> None:
+        if train.results.get("ride"):
+            job = ride_figure_job(train, sum(j.section == "ride" for j, _ in self.started.values()))
+            self.started[job.name] = (job, self.pool.render(job.draw, *job.args))
+
+    def get(self, job: FigureJob) -> Future[bytes] | None:
+        """The render already under way for ``job`` (the same figure of the same result), if any."""
+        prior, future = self.started.get(job.name, (None, None))
+        same = prior is not None and prior.caption == job.caption and prior.draw == job.draw and all(
+            a is b for a, b in zip(prior.args, job.args, strict=True))
+        return future if same else None
+
+
+def _draw(job: FigureJob, pool: FigurePool | None, started: FigureStarter | None) -> bytes | Future[bytes]:
+    """The job's PNG: already under way, drawn here, or queued in the pool's workers."""
+    early = started.get(job) if started is not None else None
+    if early is not None:
+        return early
     if pool is not None:
         return pool.render(job.draw, *job.args)
     return getattr(import_module(FIGURES_MODULE), job.draw)(*job.args)
@@ -766,7 +809,7 @@ def provenance(review: Review) -> tuple[Table, ...]:
 
 
 def build_document(review: Review, units: str = "us", uncertainty: Any = None,
-                   figures: FigurePool | None = None) -> ReportDocument:
+                   figures: FigurePool | None = None, started: FigureStarter | None = None) -> ReportDocument:
     """The report of a review: summary matrix, findings, a section per criterion, assumptions, provenance.
 
     Parameters
@@ -781,10 +824,12 @@ def build_document(review: Review, units: str = "us", uncertainty: Any = None,
     figures : FigurePool, optional
         Worker processes to draw the figures in (bound to :data:`FIGURES_MODULE`), while the tables are built
         and the report is written; without one they are drawn here, before the tables.
+    started : FigureStarter, optional
+        Figures whose drawing began during the review (each train's own, as its models finished).
     """
     loaded = review.loaded
     jobs = figure_jobs(review, units)
-    drawn = [(job.section, Figure(job.name, job.caption, _draw(job, figures), job.chart)) for job in jobs]
+    drawn = [(job.section, Figure(job.name, job.caption, _draw(job, figures, started), job.chart)) for job in jobs]
     sections = []
     for section in SECTIONS:
         content = section(review, units)

@@ -42,7 +42,7 @@ def review(
     from ipeep.report import write_report
     from ipeep.report.pool import FigurePool
     from ipeep.report.render import REPORT_FILES
-    from ipeep.review.build import FIGURES_MODULE, build_document
+    from ipeep.review.build import FIGURES_MODULE, FigureStarter, build_document
     from ipeep.review.process import review_study, step_count
 
     # the figures' workers start now (before the progress bar's thread): they import matplotlib while this
@@ -55,7 +55,8 @@ def review(
         with Progress(TextColumn("{task.description:<55}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                       TimeElapsedColumn(), disable=not interactive(), transient=True) as bar:
             task = bar.add_task("reviewing", total=step_count(loaded, candidate))
-            result = review_study(loaded, candidates=candidate,
+            started = FigureStarter(pool)  # each train's ride figure is drawn while the next train's models run
+            result = review_study(loaded, candidates=candidate, on_train=started,
                                   progress=lambda label: bar.update(task, advance=1, description=label))
             summary = None
             if uncertainty is not None:
@@ -66,7 +67,7 @@ def review(
                                              report_dir=out_dir, candidates=candidate,
                                              progress=lambda k: bar.update(draws, advance=k))
             bar.update(task, description="writing the report")
-            document = build_document(result, units.value, summary, figures=pool)
+            document = build_document(result, units.value, summary, figures=pool, started=started)
             folder = write_report(document, out_dir, force=force)
     if json_path is not None:  # the report's own JSON, serialised once
         write_bytes_atomic(json_path, (folder / "report.json").read_bytes())

@@ -409,7 +409,8 @@ STEPS: tuple[tuple[str, Step], ...] = (
 
 
 def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
-                 progress: Callable[[str], None] | None = None, until: str | None = None) -> Review:
+                 progress: Callable[[str], None] | None = None, until: str | None = None,
+                 on_train: Callable[[TrainReview], None] | None = None) -> Review:
     """Run the review process of figure 2-1 on a loaded study.
 
     Parameters
@@ -423,6 +424,9 @@ def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
     until : str, optional
         Stop after the step of this label (a key of :data:`STEPS`), e.g. ``"patronage, fleet and cost"`` for
         the cost branch of figure 2-1 alone.
+    on_train : callable, optional
+        Called with each train's review as soon as its steps are done (the baseline first), e.g. to start
+        drawing its figures while the next train's models run (:class:`ipeep.review.build.FigureStarter`).
 
     Raises
     ------
@@ -457,6 +461,8 @@ def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
         if role == "baseline":
             ctx.baseline = train
         trains.append(train)
+        if on_train is not None:
+            on_train(train)
     return Review(loaded, trains)
 
 

@@ -32,9 +32,9 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ipeep.frames import energy_flow
 from ipeep.io.output import write_bytes_atomic
 from ipeep.model.corridor import Corridor
+from ipeep.tpc.flow import energy_flow
 from ipeep.tpc.profile import elevation_profile, limit_profile
 from ipeep.tpc.run import Run
 from ipeep.units import MILE_M, MPH_M_PER_S, radius_to_degree_of_curve
@@ -51,7 +51,7 @@ FLOW_LABELS = {"gross_input": "drawn from the supply", "fuel_energy": "fuel burn
                "motor_losses": "motors", "gear_losses": "gear trains", "dynamic_brake_resistors": "brake resistors",
                "friction_brakes": "friction brakes", "aerodynamic": "aerodynamic", "rolling": "rolling",
                "curvature": "curvature", "regenerated": "returned by regeneration"}
-"""Legend text of each term of :func:`ipeep.frames.energy_flow`."""
+"""Legend text of each term of :func:`ipeep.tpc.flow.energy_flow`."""
 
 
 def _runs(runs: Run | Sequence[Run]) -> list[Run]:

@@ -1,6 +1,7 @@
 """The review's figures (ipeep.review.figures): a figure sized around its axes is the one a tight bounding box
 would crop, pixel for pixel, though drawn once."""
 
+import dataclasses
 import io
 
 import numpy as np
@@ -39,3 +40,37 @@ def test_a_figure_fitted_around_its_axes_equals_the_tight_box_crop():
         fitted = _pixels(png(fig))
         assert fitted.shape == tight.shape and np.array_equal(fitted, tight), name
         assert np.allclose(ax.get_window_extent().size, axes_px)  # the axes keep their size; the figure grows
+
+
+def test_each_trains_ride_figure_started_during_the_review_is_the_one_the_report_uses():
+    from concurrent.futures import Future
+
+    from ipeep.review.build import FigureStarter, build_document, figure_jobs
+    from tests.review.conftest import review_of
+
+    class Pool:  # records the jobs; each render is a finished future
+        def __init__(self):
+            self.calls = []
+
+        def render(self, name, *args):
+            self.calls.append((name, args))
+            done = Future()
+            done.set_result(f"{name}-{len(self.calls)}".encode())
+            return done
+
+    review = review_of("studies/nec.yaml")[1]
+    pool = Pool()
+    started = FigureStarter(pool)
+    for train in review.trains:  # as review_study calls it, train by train
+        started(train)
+    assert [name for name, _ in pool.calls] == ["ride_bands"] * 4
+    early = {job.name: future for job, future in started.started.values()}
+    doc = build_document(review, figures=pool, started=started)
+    ride = next(s for s in doc.sections if s.id == "ride")
+    assert [f.name for f in ride.figures] == ["ride_0", "ride_1", "ride_2", "ride_3"]
+    assert all(f.png == early[f.name].result() for f in ride.figures)
+    assert [name for name, _ in pool.calls].count("ride_bands") == 4  # not drawn a second time
+    jobs = {j.name: j for j in figure_jobs(review, "us")}
+    assert all(started.get(jobs[name]) is early[name] for name in early)
+    # a figure of another result is not taken for it
+    assert started.get(dataclasses.replace(jobs["ride_0"], args=(review.trains[1].objects["ride_top"],))) is None
