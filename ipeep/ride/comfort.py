@@ -563,35 +563,48 @@ def _combine(front_rear: np.ndarray, e: np.ndarray) -> np.ndarray:
     return front_rear[0] * e[0] + front_rear[1] * e[1]
 
 
-def _abs2(z: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """:math:`|z|^2 = \\Re(z)^2 + \\Im(z)^2` into the real array ``out``."""
+def _abs2(z: np.ndarray, out: np.ndarray, scratch: np.ndarray) -> np.ndarray:
+    """:math:`|z|^2 = \\Re(z)^2 + \\Im(z)^2` into the real array ``out`` (``scratch`` of the same shape is
+    overwritten)."""
     np.multiply(z.real, z.real, out=out)
-    out += z.imag * z.imag
+    out += np.multiply(z.imag, z.imag, out=scratch)
     return out
 
 
-def _response_psds(rec: PointReceptances, phase: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray) -> None:
+def _phased(front_rear: np.ndarray, phase: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """:math:`H_f + H_r e^{-j 2\\pi L_T/\\lambda}` of a receptance pair (2, ...) into ``out``."""
+    np.multiply(front_rear[1], phase, out=out)
+    out += front_rear[0]
+    return out
+
+
+def _response_psds(rec: PointReceptances, phase: np.ndarray, inputs: dict[str, np.ndarray], out: np.ndarray,
+                   roll2: np.ndarray) -> None:
     """Vertical and lateral acceleration PSDs [(m/s^2)^2/Hz] at one speed: the mean-square sum over the track
     components (no cross spectra, report D.2).
 
     .. math:: S_a(f) = \\sum_c |H_{a,c}(f)|^2 P_{in,c}(f), \\qquad
               |H_{a,c}|^2 = |H_f E + H_r E^*|^2 = |H_f + H_r e^{-j 2\\pi L_T/\\lambda}|^2 E^2
 
-    ``phase`` holds the rear-truck phase factor (n_freq,) and ``inputs`` the temporal track PSDs times the
-    squared chordal transfer :math:`E^2 P_{in,c}` (n_freq,) at the speed; the PSDs are written to ``out``
+    ``phase`` holds the rear-truck phase factor (n_freq,), ``inputs`` the temporal track PSDs times the
+    squared chordal transfer :math:`E^2 P_{in,c}` (n_freq,) at the speed, and ``roll2`` the squared vertical
+    acceleration per unit roll at the points (n_point, n_freq); the PSDs are written to ``out``
     (2, n_point, n_freq), vertical then lateral.
     """
     sv, sl = out
-    scratch = np.empty(sv.shape)
-    np.multiply(_abs2(rec.vertical[1] * phase + rec.vertical[0], sv), inputs["surface"], out=sv)
-    roll2 = rec.vertical_per_roll**2
-    roll = np.empty(phase.shape)
+    h, small = np.empty(sv.shape, dtype=complex), np.empty(phase.shape, dtype=complex)
+    scratch, second = np.empty(sv.shape), np.empty(sv.shape)
+    roll, roll_scratch = np.empty(phase.shape), np.empty(phase.shape)
+    _abs2(_phased(rec.vertical, phase, h), sv, scratch)
+    sv *= inputs["surface"]
     for k, c in enumerate(("alignment", "cross_level")):
-        _abs2(rec.roll[c][1] * phase + rec.roll[c][0], roll)
-        sv += roll2 * (roll * inputs[c])
-        target = sl if k == 0 else scratch
-        np.multiply(_abs2(rec.lateral[c][1] * phase + rec.lateral[c][0], target), inputs[c], out=target)
-    sl += scratch
+        _abs2(_phased(rec.roll[c], phase, small), roll, roll_scratch)
+        roll *= inputs[c]
+        sv += np.multiply(roll2, roll, out=scratch)
+        target = sl if k == 0 else second
+        _abs2(_phased(rec.lateral[c], phase, h), target, scratch)
+        target *= inputs[c]
+    sl += second
 
 
 def _position_coordinates(p: RideParams, seat_x_m: float | None, seat_offset_m: float) -> dict[str, tuple]:
@@ -629,8 +642,9 @@ def _evaluate(name: str, p: RideParams, f: np.ndarray, spectrum: TrackSpectrum, 
     g2 = G0_M_PER_S2**2
     responses, psds = np.empty((2, 2, v.size, len(positions), f.size))
     band_ms = np.empty((2, v.size, len(positions), bands.centre_hz.size))
+    roll2 = rec.vertical_per_roll**2
     for i in range(v.size):
-        _response_psds(rec, phase[i], {c: value[i] for c, value in inputs.items()}, responses[:, i])
+        _response_psds(rec, phase[i], {c: value[i] for c, value in inputs.items()}, responses[:, i], roll2)
         np.divide(responses[:, i], g2, out=psds[:, i])
         band_ms[:, i] = reader(psds[:, i])
     sv, sl = responses

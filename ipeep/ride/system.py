@@ -183,9 +183,10 @@ class LinearSystem:
                     for j, value in column.items():
                         if c in x[j]:
                             term = value * x[j][c]
-                            total = -term if total is None else np.subtract(total, term, out=term)
+                            np.subtract(0.0 if total is None else total, term, out=term)
+                            total = term
                     xd[c] = np.multiply(total, inverse, out=out[wanted.index(d), c])
-        doubtful |= ~np.all(np.isfinite(out), axis=(0, 1))
+        doubtful |= ~np.isfinite(out.reshape(-1, f.size).sum(axis=0))  # a non-finite value makes its sum so
         if np.any(doubtful):
             at = np.flatnonzero(doubtful)
             out[:, :, at] = self.dense_receptance(f[at])[:, wanted, :].transpose(1, 2, 0)
@@ -284,7 +285,7 @@ def _subtract(entries: dict, key, value: np.ndarray) -> None:
     if key in entries:
         entries[key] -= value
     else:
-        entries[key] = np.negative(value, out=value)
+        entries[key] = np.subtract(0.0, value, out=value)
 
 
 def elimination_order(pattern: set[tuple[int, int]], n: int, last: Sequence[int] = ()) -> list[int]:
