@@ -149,26 +149,19 @@ class LinearSystem:
         nd = self.mass.shape[0]
         wanted = list(range(nd)) if dofs is None else [self.dof_names.index(d) for d in dofs]
         a, rhs = self._entries(omega)
-        stiffness, damping, inertia = self._diagonal_terms()
-        w2 = omega**2
-        steps, doubtful = [], np.zeros(f.size, dtype=bool)
+        order = elimination_order(set(a), nd, last=wanted)
+        steps, pivots = [], np.empty((nd, f.size), dtype=complex)
         out = np.zeros((len(wanted), len(self.input_names), f.size), dtype=complex)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # flagged below, solved again
-            for d in elimination_order(set(a), nd, last=wanted):
-                pivot = a.pop((d, d))
-                magnitude = pivot.real**2 + pivot.imag**2
-                size = damping[d] * omega
-                size += stiffness[d]
-                size += inertia[d] * w2
-                size *= PIVOT_TOLERANCE
-                doubtful |= magnitude < np.square(size, out=size)
+            for k, d in enumerate(order):
+                pivot = pivots[k] = a.pop((d, d))
                 inverse = 1.0 / pivot
                 column = {i: a.pop(key) for i in range(nd) if (key := (min(i, d), max(i, d))) in a}
                 force = rhs.pop(d, {})
                 neighbours = sorted(column)
-                for k, i in enumerate(neighbours):
+                for m, i in enumerate(neighbours):
                     ratio = column[i] * inverse
-                    for j in neighbours[k:]:
+                    for j in neighbours[m:]:
                         _subtract(a, (i, j), ratio * column[j])
                     row = rhs.setdefault(i, {})
                     for c, value in force.items():
@@ -186,7 +179,12 @@ class LinearSystem:
                             np.subtract(0.0 if total is None else total, term, out=term)
                             total = term
                     xd[c] = np.multiply(total, inverse, out=out[wanted.index(d), c])
-        doubtful |= ~np.isfinite(out.reshape(-1, f.size).sum(axis=0))  # a non-finite value makes its sum so
+        # |A_dd|^2 < (tolerance x bound of its terms)^2, for every pivot at once; a non-finite value makes its sum so
+        squares = np.square(pivots.view(float))
+        stiffness, damping, inertia = (np.array(terms)[order, None] for terms in self._diagonal_terms())
+        size = (stiffness + damping * omega + inertia * omega**2) * PIVOT_TOLERANCE
+        doubtful = np.any(squares[:, 0::2] + squares[:, 1::2] < np.square(size, out=size), axis=0)
+        doubtful |= ~np.isfinite(out.reshape(-1, f.size).sum(axis=0))
         if np.any(doubtful):
             at = np.flatnonzero(doubtful)
             out[:, :, at] = self.dense_receptance(f[at])[:, wanted, :].transpose(1, 2, 0)
