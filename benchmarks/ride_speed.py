@@ -66,7 +66,7 @@ def main() -> None:
     print(f"load average {load_before:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
           f"best of {args.repeat}")
     print("                                               wall [ms]   CPU [ms]")
-    print(f"  batched solve of both models (once):        {solve[0] * 1e3:8.1f}   {solve[1] * 1e3:8.1f}")
+    print(f"  solve of both models, all DOFs (once):     {solve[0] * 1e3:8.1f}   {solve[1] * 1e3:8.1f}")
     print(f"  ride_sweep, 20 speeds (solve + indices):    {sweep[0] * 1e3:8.1f}   {sweep[1] * 1e3:8.1f}"
           f"   target <= {TARGET_SWEEP_S * 1e3:.0f} ms: CPU {sweep[1] / TARGET_SWEEP_S:.2f} x target")
     print(f"  one vehicle of a review, 2 speeds:          {review[0] * 1e3:8.1f}   {review[1] * 1e3:8.1f}")
