@@ -59,7 +59,11 @@ def _quotient_array(cond: np.ndarray, num: Any, den: Any, default: float) -> np.
     return np.where(cond, num / np.where(cond, den, 1.0), default)
 
 
-def _pick_array(values: tuple, index: np.ndarray) -> np.ndarray:
+def _pick_array(values: tuple, index: Any) -> Any:
+    if isinstance(index, int):  # one flanging state for every problem
+        return values[index]
+    if all(isinstance(v, float) for v in values):  # one truck model's constants
+        return np.asarray(values)[index]
     return np.choose(index, values)
 
 
@@ -140,7 +144,7 @@ def constants(params: Any, suspension_matrix: np.ndarray, curvature_load: np.nda
         centre_plate_offset=float(p.centre_plate_offset_m),
         levers=(float(p.carbody_cg_height_m - d2), float(p.d4 - d2), float(p.buff_height_m - d2)),
         suspension=suspension,
-        rows=tuple(tuple(int(j) for j in np.flatnonzero(row)) for row in s),
+        rows=tuple(tuple(j for j, x in enumerate(row) if x != 0.0) for row in suspension),
         curvature_load=tuple(np.asarray(curvature_load, dtype=float).tolist()),
         condensed=condensed, to_wheelsets=to_wheelsets, truck_inverse=inverse, from_wheelsets=from_wheelsets,
         coupling=(condensed[0][2], condensed[0][3], condensed[1][2], condensed[1][3], condensed[2][0],
