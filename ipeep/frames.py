@@ -263,16 +263,18 @@ def cash_flow_frame(lcc: Any) -> pd.DataFrame:
     return df
 
 
-def matrix_frame(columns: Sequence[str], rows: Sequence[Any]) -> pd.DataFrame:
+def matrix_frame(records: Sequence[Mapping[str, Any]], columns: Sequence[str]) -> pd.DataFrame:
     """The table 2-1 summary matrix in long form: one row per measure and trainset, with ``text``,
-    ``verdict``, ``value`` and ``unit`` (``value`` NaN for a measure that is not a number)."""
-    records = []
-    for row in rows:
-        for train, cell in zip(columns, row.cells, strict=True):
-            value = getattr(cell, "value", None)
-            records.append({"issue": row.issue, "measure": row.measure, "trainset": train, "text": cell.text,
-                            "verdict": cell.verdict, "value": math.nan if value is None else float(value),
-                            "unit": getattr(cell, "unit", "")})
-    df = pd.DataFrame(records, columns=["issue", "measure", "trainset", "text", "verdict", "value", "unit"])
+    ``verdict``, ``value`` and ``unit`` (``value`` NaN for a measure that is not a number).
+
+    Parameters
+    ----------
+    records : sequence of mapping
+        :meth:`ipeep.report.document.ReportDocument.matrix_records`.
+    columns : sequence of str
+        Their fields (:data:`ipeep.report.document.MATRIX_COLUMNS`).
+    """
+    df = pd.DataFrame([{**r, "value": math.nan if r["value"] is None else r["value"]} for r in records],
+                      columns=list(columns))
     df.attrs["units"] = {c: "" for c in df.columns}
     return df

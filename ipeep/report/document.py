@@ -112,4 +112,4 @@ class ReportDocument:
         """The summary matrix as a long pandas DataFrame (:func:`ipeep.frames.matrix_frame`)."""
         from ipeep.frames import matrix_frame
 
-        return matrix_frame(self.columns, self.matrix)
+        return matrix_frame(self.matrix_records(), MATRIX_COLUMNS)
