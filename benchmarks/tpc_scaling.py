@@ -29,7 +29,7 @@ from ipeep.tpc.run import simulate
 from ipeep.units import MILE_M
 
 sys.path.insert(0, str(Path(__file__).parent))
-from sweep_throughput import dense_plan, pool_figures, report  # noqa: E402
+from sweep_throughput import TimedPool, best, dense_plan, measured, report  # noqa: E402
 
 LENGTHS_MI = (10, 50, 200, 1000, 5000)
 PATTERN_M = 10 * MILE_M
@@ -87,11 +87,13 @@ def sweep_scaling(values: int) -> None:
     print(f"2. Sweep throughput with 1 and 2 workers (dense NEC plan, {values} x {values} + 1 cases, warm pool)")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        plan = dense_plan(folder, values)
+        plan, warm = dense_plan(folder, values), dense_plan(folder, 1, "warm.yaml")
         rates = {}
         for workers in (1, 2):
-            _, steady = pool_figures(plan, folder, workers, f"w{workers}")
-            report(f"{workers} worker{'s' if workers > 1 else ''}", steady, workers)
+            with TimedPool(workers) as pool:
+                measured(warm, folder / "warm.csv", pool)  # the workers' first chunk, not counted
+                steady = best(plan, folder, pool, 3, f"w{workers}")
+            report(f"{workers} worker{'s' if workers > 1 else ''}", steady)
             rates[workers] = steady["cases"] / steady["wall_s"]
         print(f"   speed-up from 1 to 2 workers: x{rates[2] / rates[1]:.2f} (wall time; the ideal on 2 idle cores "
               f"is x2)")
