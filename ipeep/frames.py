@@ -28,7 +28,6 @@ import numpy as np
 import pandas as pd
 
 from ipeep.errors import InputError
-from ipeep.tpc.flow import energy_flow
 
 SUFFIX_UNITS = (("_m_per_s2", "m/s²"), ("_m_per_s", "m/s"), ("_kwh", "kWh"), ("_kw", "kW"), ("_usd", "USD"),
                 ("_g2_per_hz", "g²/Hz"), ("_hz", "Hz"), ("_kg", "kg"), ("_m", "m"), ("_s", "s"), ("_n", "N"),
@@ -115,7 +114,7 @@ def ledger_frame(run: Any) -> pd.DataFrame:
     the engine's loss is ``fuel_energy - gross_input`` (the fuel burnt less the energy the engine delivered
     to the train's electrical or mechanical supply).
     """
-    rows = [{"term": k, "energy_kwh": v, "side": side} for k, v, side in energy_flow(run)]
+    rows = [{"term": k, "energy_kwh": v, "side": side} for k, v, side in run.energy_flow()]
     rows.append({"term": "net_input", "energy_kwh": run.energy["net_input"], "side": "total"})
     rows.append({"term": "ledger_residual", "energy_kwh": run.ledger_residual_kwh, "side": "total"})
     df = frame(rows, index="term", labels=("side",))

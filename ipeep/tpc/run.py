@@ -189,6 +189,12 @@ class Run:
 
         return ledger_frame(self)
 
+    def energy_flow(self) -> list[tuple[str, float, str]]:
+        """The ledger as a flow, ``(term, kWh, side)`` (:func:`ipeep.tpc.flow.energy_flow`)."""
+        from ipeep.tpc.flow import energy_flow
+
+        return energy_flow(self)
+
     def to_dict(self) -> dict[str, Any]:
         """The JSON layout of issue 3 (SI, unit-suffixed keys; energies in kWh)."""
         return {
