@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from ipeep.errors import InputError
 from ipeep.uncertainty.draws import UncertaintyRun, measure_key, output_key
 
 LEVEL = 0.90
@@ -147,6 +148,10 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
     from ipeep.review.measures import measure_unit, measures
 
     trains = {t.name: t for t in review.trains}
+    missing = [name for name in run.trains if name not in trains]
+    if missing:
+        raise InputError(f"the review has no trainset {', '.join(map(repr, missing))}: summarise the draws against "
+                         "the review of the same study and candidates", field="review")
     cells: dict[tuple[str, str], CellSummary] = {}
     base_name = run.trains[0]
     outputs = {}

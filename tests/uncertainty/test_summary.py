@@ -41,3 +41,14 @@ def test_first_order_indices_of_an_additive_difference():
     labels = [c.label for c in run.design.columns]
     for d in drivers:
         assert d.sobol_first_order == every[labels.index(d.input)]
+
+
+def test_a_review_without_the_runs_trains_is_refused_clearly():
+    from types import SimpleNamespace
+
+    from ipeep.errors import InputError
+    from ipeep.uncertainty.summary import summarize
+
+    run, _ = _run(10, 2)
+    with pytest.raises(InputError, match="the review has no trainset 'B'"):
+        summarize(run, SimpleNamespace(trains=[SimpleNamespace(name="A")]))
