@@ -145,7 +145,7 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
     level : float
         Probability a verdict must reach to be called.
     """
-    from ipeep.review.measures import measure_unit, measures
+    from ipeep.review.measures import comparable, measure_unit, measures
 
     trains = {t.name: t for t in review.trains}
     missing = [name for name in run.trains if name not in trains]
@@ -154,14 +154,17 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
                          "the review of the same study and candidates", field="review")
     cells: dict[tuple[str, str], CellSummary] = {}
     base_name = run.trains[0]
-    outputs = {}
+    base_train = trains[base_name]
+
+    def key_of(m: Any, name: str) -> str:  # the measure's key in the train's draws, with its unit
+        return output_key(m.measure, measure_unit(m, trains[name]))
+
     for m in measures():
         key = measure_key(m.measure)
-        outputs[key] = {name: output_key(m.measure, measure_unit(m, trains[name])) for name in run.trains}
-        base = _values(run, base_name, outputs[key][base_name])
+        base = _values(run, base_name, key_of(m, base_name))
         alone = per_train(m)
         for name in run.trains:
-            values = _values(run, name, outputs[key][name])
+            values = _values(run, name, key_of(m, name))
             det = m.value(trains[name])
             ok = ~np.isnan(values)
             stats = _stats(values[ok])
@@ -169,18 +172,20 @@ def summarize(run: UncertaintyRun, review: Any, *, level: float = LEVEL) -> Unce
                 cells[(name, key)] = CellSummary(name, key, det, *stats, int(ok.sum()))
                 continue
             # figures in different units (watt-hours against gallons) are not paired
-            pair = ok if alone else ok & ~np.isnan(base) & (outputs[key][name] == outputs[key][base_name])
+            pair = ok if alone else ok & ~np.isnan(base) & comparable(m, trains[name], base_train)
             words = [judge_measure(m, float(c), None if alone else float(b))
                      for c, b in zip(values[pair], base[pair] if not alone else values[pair], strict=True)]
             shares = {w: words.count(w) / len(words) for w in dict.fromkeys(words)}
             called = next((w for w, q in shares.items() if q >= level), "uncertain") if words else "n/a"
             diff = _stats(values[pair] - base[pair]) if not alone else (None, None, None)
             cells[(name, key)] = CellSummary(name, key, det, *stats, int(pair.sum()), shares, called, *diff)
+    by_key = {measure_key(m.measure): m for m in measures()}
     drivers = {}
     for name in run.trains[1:]:
         for key, _ in SENSITIVITY_TARGETS:
-            own, base_key = outputs[key][name], outputs[key][base_name]
-            drivers[(name, key)] = sensitivity(run, name, own) if own == base_key else ()
+            m = by_key[key]
+            drivers[(name, key)] = sensitivity(run, name, key_of(m, name)) if comparable(m, trains[name], base_train) \
+                else ()
     failed = tuple(r for r in run.records if r.get("error"))
     return UncertaintySummary(run, cells, drivers, failed)
 
