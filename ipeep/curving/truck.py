@@ -951,12 +951,10 @@ class TruckModel:
         ----------
         Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
         """
-        _check_adhesion_limit(adhesion_limit)
-        radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
         options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
                        yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
                        gravitational_stiffness=gravitational_stiffness)
-        return _solved([self], radii, cants, speeds, options)[0][0]
+        return _solved([self], radii_m, superelevations_m, speeds_m_per_s, options)[0][0]
 
     def _solve_columns(self, radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, **options) -> CurvingBatch:
         """:meth:`solve_batch` on numpy columns, one entry per problem."""
@@ -1161,24 +1159,26 @@ def solve_models(models, radii_m, superelevations_m, speeds_m_per_s, *, wind_pre
     ----------
     Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10).
     """
-    _check_adhesion_limit(adhesion_limit)
-    radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
     options = dict(wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, active_roll_rad=active_roll_rad,
                    yaw_torque_nm=yaw_torque_nm, adhesion_limit=adhesion_limit,
                    gravitational_stiffness=gravitational_stiffness)
     models = list(models)
+    solved = _solved(models, radii_m, superelevations_m, speeds_m_per_s, options)
     return [m._results(batch, wind_pressure_pa, buff_force_n, adhesion_limit) if results is None else results
-            for m, (batch, results) in zip(models, _solved(models, radii, cants, speeds, options), strict=True)]
+            for m, (batch, results) in zip(models, solved, strict=True)]
 
 
-def _solved(models: list[TruckModel], radii: np.ndarray, cants: np.ndarray, speeds: np.ndarray, options: dict) \
+def _solved(models: list[TruckModel], radii_m, superelevations_m, speeds_m_per_s, options: dict) \
         -> list[tuple[CurvingBatch, list[CurvingResult] | None]]:
     """Each model's :class:`CurvingBatch` of the problems, with its results where they were solved one at a time.
 
-    Up to :data:`SCALAR_BATCH_SIZE` problems in all are solved one at a time on floats; otherwise, or for a model
-    with an unsolved problem (whose last iterate only the columns keep), all the models' problems are solved
-    together on numpy columns (:func:`_solve_columns`).
+    The inputs are checked (the adhesion limit, equal columns). Up to :data:`SCALAR_BATCH_SIZE` problems in all
+    are solved one at a time on floats; otherwise, or for a model with an unsolved problem (whose last iterate
+    only the columns keep), all the models' problems are solved together on numpy columns
+    (:func:`_solve_columns`).
     """
+    _check_adhesion_limit(options["adhesion_limit"])
+    radii, cants, speeds = _columns(radii_m, superelevations_m, speeds_m_per_s)
     if len(models) * radii.size <= SCALAR_BATCH_SIZE:
         problems = list(zip(radii.tolist(), cants.tolist(), speeds.tolist(), strict=True))
         out = []
