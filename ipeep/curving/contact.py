@@ -30,8 +30,6 @@ from dataclasses import asdict, dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
 
 from ipeep.errors import InputError
 
@@ -174,18 +172,90 @@ class ContactPatch:
         return asdict(self)
 
 
+AGM_STEPS = 40
+"""Bound on the arithmetic-geometric mean's steps in :func:`elliptic_ke` (it converges quadratically: 4 to 6
+steps for a parameter up to 0.999, under 10 for 1 - 1e-15)."""
+ROOT_STEPS = 200
+"""Bound on the bisection steps of the ellipse's eccentricity (about 100 halve [0, 1) to the relative
+tolerance for the smallest eccentricity that is not a circle)."""
+
+
+def _agm(m: float) -> tuple[float, float]:
+    """:math:`K(m)` and the sum :math:`s = \\sum_{n \\ge 0} 2^{n-1} c_n^2` of the arithmetic-geometric mean, with
+    :math:`E = K (1 - s)` (:func:`elliptic_ke`). Each :math:`c_{n+1} = c_n^2 / (4 a_{n+1})`, the same as
+    :math:`(a_n - b_n)/2` without its cancellation, so :math:`s` and :math:`K - E = K s` keep their relative
+    precision down to :math:`m \\to 0`."""
+    a, b, c = 1.0, math.sqrt(1.0 - m), math.sqrt(m)
+    total, weight = 0.5 * m, 0.5
+    for _ in range(AGM_STEPS):
+        if c <= 1e-17 * a:
+            break
+        a, b = 0.5 * (a + b), math.sqrt(a * b)
+        c = c * c / (4.0 * a)
+        weight *= 2.0
+        total += weight * c * c
+    return math.pi / (2.0 * a), total
+
+
+def elliptic_ke(m: float) -> tuple[float, float]:
+    """Complete elliptic integrals of the first and second kind, :math:`K(m)` and :math:`E(m)`, of the parameter
+    :math:`m = e^2` in [0, 1), by the arithmetic-geometric mean [4]:
+
+    .. math::
+
+        a_0 = 1,\\ b_0 = \\sqrt{1-m},\\ c_0 = \\sqrt{m}; \\quad
+        a_{n+1} = \\tfrac12 (a_n + b_n),\\ b_{n+1} = \\sqrt{a_n b_n},\\ c_{n+1} = \\tfrac12 (a_n - b_n);
+
+        K = \\frac{\\pi}{2 a_N}, \\qquad E = K \\Big(1 - \\sum_{n=0}^{N} 2^{n-1} c_n^2\\Big).
+
+    Written here rather than taken from ``scipy.special`` (``ellipk``, ``ellipe``, which the tests compare it
+    with): importing scipy's special functions costs about 0.35 s, and with scipy's root search 0.8 s, of a
+    review that should take 2.5 s (issue 17); these two integrals are all the review needs of scipy.
+
+    Parameters
+    ----------
+    m : float
+        Parameter (eccentricity squared) [-], 0 <= m < 1.
+
+    Returns
+    -------
+    (K, E) : tuple of float
+
+    References
+    ----------
+    .. [4] M. Abramowitz and I. A. Stegun, *Handbook of Mathematical Functions*, NBS, 1964, sec. 17.6.
+    """
+    k, total = _agm(m)
+    return k, k * (1.0 - total)
+
+
 @lru_cache(maxsize=256)
 def _eccentricity_squared(curvature_ratio: float) -> float:
-    """Squared eccentricity :math:`e^2 = 1 - (b/a)^2` of the ellipse for a ratio B/A >= 1 of relative curvatures
-    (a root search, kept for the wheel and rail profiles met again: the ratio does not depend on the load)."""
+    """Squared eccentricity :math:`m = e^2 = 1 - (b/a)^2` of the ellipse for a ratio B/A >= 1 of relative
+    curvatures (kept for the wheel and rail profiles met again: the ratio does not depend on the load).
+
+    With :math:`E = K (1 - s)` (:func:`_agm`) the ratio :math:`(E/(1-m) - K)/(K - E)` is
+    :math:`(m - s) / ((1 - m) s)`, free of the cancellation of the first form as :math:`m \\to 0` (near-circular
+    contacts, :math:`B/A - 1 \\approx 3m/4`). It rises monotonically from 1 at :math:`m = 0` to infinity as
+    :math:`m \\to 1`, so its one root is bracketed by [0, 1) and found by bisection to a relative width of
+    1e-15 (:data:`ROOT_STEPS` at most)."""
     if curvature_ratio - 1.0 < 1e-12:
         return 0.0
 
     def mismatch(m: float) -> float:
-        k, e = ellipk(m), ellipe(m)
-        return (e / (1.0 - m) - k) - curvature_ratio * (k - e)
+        total = _agm(m)[1]
+        return (m - total) - curvature_ratio * (1.0 - m) * total
 
-    return float(brentq(mismatch, 1e-14, 1.0 - 1e-15, xtol=1e-15, rtol=1e-14, maxiter=200))
+    lo, hi = 0.0, 1.0 - 1e-16
+    for _ in range(ROOT_STEPS):
+        mid = 0.5 * (lo + hi)
+        if hi - lo <= 1e-15 * hi or mid in (lo, hi):
+            break
+        if mismatch(mid) < 0.0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 def hertz_contact(wheel_radius_m: float, rail_crown_radius_m: float, wheel_load_n: float,
@@ -251,8 +321,8 @@ def hertz_contact(wheel_radius_m: float, rail_crown_radius_m: float, wheel_load_
         minor = major
         approach = major ** 2 * 2.0 * small
     else:
-        k, e = ellipk(m), ellipe(m)
-        major = (3.0 * wheel_load_n * (k - e) / (2.0 * math.pi * small * e_star * m)) ** (1.0 / 3.0)
+        k, total = _agm(m)  # K - E = K s, without the cancellation of a near-circular ellipse
+        major = (3.0 * wheel_load_n * k * total / (2.0 * math.pi * small * e_star * m)) ** (1.0 / 3.0)
         minor = major * math.sqrt(1.0 - m)
         p0 = 3.0 * wheel_load_n / (2.0 * math.pi * major * minor)
         approach = p0 * minor * k / e_star

@@ -2,9 +2,12 @@
 
 import math
 
+import numpy as np
 import pytest
+from scipy.optimize import brentq
+from scipy.special import ellipe, ellipk
 
-from ipeep.curving.contact import hertz_contact, kalker_coefficients, shear_modulus
+from ipeep.curving.contact import _eccentricity_squared, elliptic_ke, hertz_contact, kalker_coefficients, shear_modulus
 from ipeep.errors import InputError
 
 # Timoshenko & Goodier, Theory of Elasticity, 3rd ed. (1970), sec. 140, table of the Hertz coefficients m, n
@@ -35,6 +38,45 @@ def test_hertz_circle_limit_and_pressure():
     assert patch.b_m == pytest.approx(a, rel=1e-9)
     assert patch.max_pressure_pa == pytest.approx(3 * 5.0e4 / (2 * math.pi * a * a), rel=1e-12)
     assert patch.approach_m == pytest.approx(a * a / radius, rel=1e-6)
+
+
+def test_elliptic_integrals_at_the_lemniscatic_point_match_closed_forms():
+    # m = 1/2: K = Gamma(1/4)^2 / (4 sqrt(pi)), and Legendre's relation gives E = K/2 + pi/(4K)
+    # (Abramowitz & Stegun 1964, 17.3.34 and 17.3.13; 1.8540746773 and 1.3506438810 in their table 17.1)
+    k = math.gamma(0.25) ** 2 / (4.0 * math.sqrt(math.pi))
+    assert elliptic_ke(0.5) == pytest.approx((k, k / 2.0 + math.pi / (4.0 * k)), rel=2e-16)
+    assert elliptic_ke(0.0) == (math.pi / 2.0, math.pi / 2.0)
+
+
+def test_elliptic_integrals_match_scipy_over_the_parameter_range():
+    ms = np.concatenate([[0.0], np.geomspace(1e-300, 1e-3, 60), np.linspace(1e-3, 0.999, 400),
+                         1.0 - np.geomspace(1e-3, 1e-15, 60)])
+    got = np.array([elliptic_ke(float(m)) for m in ms])
+    assert got[:, 0] == pytest.approx(ellipk(ms), rel=1e-15)
+    assert got[:, 1] == pytest.approx(ellipe(ms), rel=1e-14)
+
+
+def _reference_eccentricity(ratio):
+    def mismatch(m):
+        return ellipe(m) / (1.0 - m) - ellipk(m) - ratio * (ellipk(m) - ellipe(m))
+    return brentq(mismatch, 1e-14, 1.0 - 1e-15, xtol=1e-16, rtol=1e-15, maxiter=200)
+
+
+@pytest.mark.parametrize("ratio", [1.1, 1.5, 1.8, 3.0, 10.0, 100.0, 1e4])
+def test_eccentricity_solves_the_hertz_ratio_as_scipy_does(ratio):
+    # scipy's elliptic integrals and root search, where the first form of the ratio is well conditioned
+    assert _eccentricity_squared(ratio) == pytest.approx(_reference_eccentricity(ratio), rel=1e-13)
+
+
+@pytest.mark.parametrize("excess", [1e-9, 1e-6, 1e-3])
+def test_eccentricity_of_a_near_circular_contact_follows_its_series(excess):
+    # (E/(1-m) - K)/(K - E) = 1 + 3m/4 + O(m^2) (series of K and E, A&S 17.3.11-12): m -> 4 (B/A - 1)/3; the
+    # first form of the ratio loses this to cancellation (scipy's root search cannot bracket it below ~1.03)
+    m = _eccentricity_squared(1.0 + excess)
+    assert m == pytest.approx(4.0 * excess / 3.0, rel=2.0 * excess)
+    patch = hertz_contact(0.5, 0.5 / (1.0 + excess), 5.0e4, 2.0e11, 0.3)
+    circle = hertz_contact(0.5, 0.5, 5.0e4, 2.0e11, 0.3)
+    assert patch.a_m / circle.a_m == pytest.approx(1.0, abs=2.0 * excess)
 
 
 def test_wheel_on_rail_ellipse_is_long_in_the_rolling_direction_and_scales_with_load():
