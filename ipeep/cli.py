@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import atexit
+import gc
 import importlib
 import json
 import sys
@@ -184,6 +186,11 @@ def __getattr__(name: str) -> typer.Typer:
 
 def main() -> None:
     """Entry point of the ``ipeep`` script: registers the command the line names (every command for ``--help``
-    or an unknown name), then runs it."""
+    or an unknown name), then runs it.
+
+    The process then ends without the interpreter's last garbage collection (:func:`gc.freeze` at exit): the
+    review leaves a few hundred thousand objects, whose collection took 0.15-0.25 s after the report was written.
+    Every file ipeep writes is closed before, so nothing waits on that collection."""
+    atexit.register(gc.freeze)
     words = [arg for arg in sys.argv[1:] if not arg.startswith("-")]
     register_commands([words[0]] if words and words[0] in COMMAND_MODULES else None)()

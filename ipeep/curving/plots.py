@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
 from ipeep.curving.safety import CRITERIA
 from ipeep.curving.sweep import SafetyMap
-from ipeep.io.output import write_bytes_atomic
+from ipeep.io.output import png_bytes, write_bytes_atomic
 from ipeep.units import INCH_M, MPH_M_PER_S, radius_to_degree_of_curve
 
 _LABELS = {"load_ratio": "load ratio", "wheel_l_over_v": "wheel L/V (1.0)", "nadal": "wheel L/V (Nadal)",
@@ -23,10 +21,7 @@ _COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd")
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
-    FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    return write_bytes_atomic(path, buf.getvalue())
+    return write_bytes_atomic(path, png_bytes(fig, 120))
 
 
 def _degrees(smap: SafetyMap) -> np.ndarray:

@@ -1,6 +1,11 @@
-"""The review report (sec. 2.2): one document rendered as self-contained HTML, Markdown and JSON."""
+"""The review report (sec. 2.2): one document rendered as self-contained HTML, Markdown and JSON.
 
-from ipeep.report.document import Figure, ReportDocument, Section, Table
-from ipeep.report.render import render_html, render_markdown, write_report
+Its names are imported on first use, so that :mod:`ipeep.report.pool` (the figure workers, which ``ipeep review``
+starts before anything else) is importable without jinja2 and the exporters."""
 
-__all__ = ["Figure", "ReportDocument", "Section", "Table", "render_html", "render_markdown", "write_report"]
+from ipeep._lazy import lazy_exports
+
+__getattr__, __dir__, __all__ = lazy_exports(__name__, {
+    "document": ("Figure", "ReportDocument", "Section", "Table"),
+    "render": ("render_html", "render_markdown", "write_report"),
+})

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import io
 from concurrent.futures import Future
 from dataclasses import dataclass, field
 from typing import Any
+
+from ipeep.io.output import png_bytes
 
 
 @dataclass(frozen=True)
@@ -37,13 +38,12 @@ class Figure:
     @classmethod
     def from_matplotlib(cls, name: str, caption: str, fig: Any, dpi: int = 110) -> Figure:
         """Render a matplotlib figure to PNG (cropped to its content), and close it if pyplot manages it."""
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+        png = png_bytes(fig, dpi, tight=True)
         if fig.canvas.manager is not None:
             import matplotlib.pyplot as plt
 
             plt.close(fig)
-        return cls(name, caption, buf.getvalue())
+        return cls(name, caption, png)
 
 
 @dataclass(frozen=True)

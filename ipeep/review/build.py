@@ -21,7 +21,7 @@ from ipeep.economics.patronage import elasticity_warning
 from ipeep.economics.prices import price_index
 from ipeep.errors import InputError
 from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table
-from ipeep.review import chapter2, verdicts
+from ipeep.review import FIGURES_MODULE, chapter2, verdicts
 from ipeep.review.measures import findings, get, hms, kwh, measures, money, numeric_row, sensitivity_value
 from ipeep.review.process import CRITICAL_CURVES, RatingPlan
 from ipeep.review.record import Review, TrainReview
@@ -154,8 +154,6 @@ def summary_matrix(review: Review, units: str) -> tuple[MatrixRow, ...]:
 
 
 # ----------------------------------------------------------------------------------------------- figures
-FIGURES_MODULE = "ipeep.review.figures"
-"""The module whose functions draw the report's figures (imported by a pool's workers, or on first use)."""
 
 
 @dataclass(frozen=True)

@@ -35,19 +35,20 @@ def review(
                                                   "(tcp://host:8786) instead of the local process pool")] = None,
 ) -> None:
     """Review candidate trainsets against the corridor's baseline on every criterion of table 2-1."""
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-    from ipeep.io.output import check_output_folder, write_bytes_atomic
-    from ipeep.io.study import load_study
-    from ipeep.report import write_report
     from ipeep.report.pool import FigurePool
-    from ipeep.report.render import REPORT_FILES
-    from ipeep.review.build import FIGURES_MODULE, FigureStarter, build_document
-    from ipeep.review.process import review_study, step_count
+    from ipeep.review import FIGURES_MODULE
 
-    # the figures' workers start now (before the progress bar's thread): they import matplotlib while this
-    # process loads the study and runs the models
+    # the figures' workers start first, before this process imports the models and before the progress bar's
+    # thread: they import matplotlib while this process loads the study and runs the models
     with FigurePool(FIGURES_MODULE) as pool:
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        from ipeep.io.output import check_output_folder, write_bytes_atomic
+        from ipeep.io.study import load_study
+        from ipeep.report.render import REPORT_FILES, write_report
+        from ipeep.review.build import FigureStarter, build_document
+        from ipeep.review.process import review_study, step_count
+
         study_path = input_path(study if study is not None else "nec", "studies")
         loaded = load_study(study_path)
         out_dir = out if out is not None else Path(f"ipeep-review-{study_path.stem}")

@@ -10,13 +10,13 @@ extents of its labels and legend (:func:`fit_around_axes`), and drawn once.
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ipeep.io.output import png_bytes
 from ipeep.ride.comfort import RideResult
 from ipeep.ride.plots import bands_figure
 from ipeep.tpc.plots import plot_energy, plot_speed
@@ -29,17 +29,14 @@ PAD_IN = 0.1
 
 
 def png(fig: Figure) -> bytes:
-    """The figure as PNG bytes from the Agg canvas, at its own size and margins.
+    """The figure as PNG bytes at :data:`DPI`, at its own size and margins (:func:`ipeep.io.output.png_bytes`).
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
         The figure.
     """
-    FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI)
-    return buf.getvalue()
+    return png_bytes(fig, DPI)
 
 
 def fit_around_axes(fig: Figure, ax: Axes) -> None:

@@ -10,6 +10,7 @@ from collections import Counter
 from collections.abc import Callable
 from typing import Any
 
+from ipeep.io.output import png_bytes
 from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table
 from ipeep.uncertainty.draws import measure_key
 from ipeep.uncertainty.inputs import DEFAULT_RANGES, UncertainInput
@@ -131,7 +132,6 @@ def noise_level(draws: int) -> float:
 def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure | None:
     """The ranked sensitivity chart of one candidate, drawn once at margins measured from its labels (a tight
     layout or bounding box would lay the figure out two or three times)."""
-    import io
 
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure as MplFigure
@@ -164,10 +164,8 @@ def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure 
         ax.grid(axis="x", alpha=0.3)
     fig.text(0.5, 0.15 / height_in, f"Spearman rank correlation with the difference (red: raises it; grey: within "
              f"±{noise:.2f}, indistinguishable from chance at this number of draws)", ha="center", fontsize=8)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
     return Figure(f"uncertainty_tornado_{index}", f"{candidate}: the inputs that drive its differences from the "
-                  "baseline (ranked sensitivity over the draws)", buf.getvalue())
+                  "baseline (ranked sensitivity over the draws)", png_bytes(fig, dpi))
 
 
 def section_uncertainty(review: Any, summary: UncertaintySummary, units: str,

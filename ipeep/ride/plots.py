@@ -12,17 +12,15 @@ figure from about 1 s to about 0.1 s of CPU, the bulk of ``ipeep review``'s repo
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-from ipeep.io.output import write_bytes_atomic
+from ipeep.io.output import png_bytes, write_bytes_atomic
 from ipeep.ride.comfort import RideResult
 from ipeep.ride.weighting import (
     WZ_REPORT_CONSTANT,
@@ -43,16 +41,8 @@ def _speed(speed_m_per_s: float, units: str) -> str:
     return f"{value:.0f} {unit}"
 
 
-def png_bytes(fig: Figure, dpi: int = 110) -> bytes:
-    """The figure rendered as PNG by the Agg canvas, at its own size and margins (no tight bounding box)."""
-    buf = io.BytesIO()
-    FigureCanvasAgg(fig)
-    fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
-
-
 def _save(fig, path: str | Path) -> Path:
-    return write_bytes_atomic(path, png_bytes(fig))
+    return write_bytes_atomic(path, png_bytes(fig, 110))
 
 
 def _decade_label(value: float, _position=None) -> str:

@@ -22,7 +22,6 @@ References
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -32,7 +31,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ipeep.io.output import write_bytes_atomic
+from ipeep.io.output import png_bytes, write_bytes_atomic
 from ipeep.model.corridor import Corridor
 from ipeep.tpc.flow import energy_flow
 from ipeep.tpc.profile import elevation_profile, limit_profile
@@ -80,9 +79,7 @@ def save(fig: Figure, path: str | Path, dpi: int = 110) -> Path:
     dpi : int
         Resolution [dots per inch].
     """
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-    return write_bytes_atomic(path, buf.getvalue())
+    return write_bytes_atomic(path, png_bytes(fig, dpi, tight=True))
 
 
 def _done(ax: Any, path: str | Path | None) -> Any:
