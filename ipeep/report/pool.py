@@ -18,6 +18,7 @@ import pickle
 import queue
 import signal
 import threading
+from collections.abc import Sequence
 from concurrent.futures import Future
 from importlib import import_module
 from multiprocessing.connection import wait
@@ -57,10 +58,13 @@ def _serve(module: str, jobs: Any, results: Any) -> None:
 
 
 def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> None:
-    """The pool's first process: import ``module`` once, start the workers from here (sharing the import), and
-    report a worker that ends abnormally (the main process then fails the figures it waits for)."""
+    """The pool's first process: import ``module`` once and call its ``warm_up()`` if it has one, start the
+    workers from here (sharing the import and what the warm-up loaded), and report a worker that ends abnormally
+    (the main process then fails the figures it waits for)."""
     try:
-        import_module(module)
+        warm_up = getattr(import_module(module), "warm_up", None)
+        if warm_up is not None:
+            warm_up()
     except Exception as exc:
         results.put((None, _picklable(exc), None))
         return
@@ -96,9 +100,13 @@ class FigurePool:
     Parameters
     ----------
     module : str
-        The module of the drawing functions (which imports matplotlib), imported once for all workers.
+        The module of the drawing functions (which imports matplotlib), imported once for all workers; its
+        ``warm_up()``, if it has one, is called once before the workers start (to load what a first drawing loads).
     workers : int
         Number of worker processes.
+    shared : sequence of str
+        Modules that this process needs too and the drawing module imports (those of the figures' data):
+        imported here first, so that a forked pool has them already instead of importing them a second time.
 
     Examples
     --------
@@ -107,7 +115,9 @@ class FigurePool:
     ...     write_report(doc, "out")
     """
 
-    def __init__(self, module: str, workers: int = WORKERS) -> None:
+    def __init__(self, module: str, workers: int = WORKERS, shared: Sequence[str] = ()) -> None:
+        for name in shared:
+            import_module(name)
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("fork" if "fork" in methods else None)
         self.module = module

@@ -39,6 +39,21 @@ def png(fig: Figure) -> bytes:
     return png_bytes(fig, DPI)
 
 
+def warm_up() -> None:
+    """Draw one small figure with text of each kind the report's figures use (tick labels, axis labels, title,
+    legend) and encode it, discarding it: :class:`ipeep.report.pool.FigurePool` calls this once in its first
+    process, so that its workers inherit the fonts, font lookups and PNG writer a first drawing loads instead
+    of each loading them again (about 0.1 s of CPU per worker)."""
+    fig = Figure(figsize=(2, 1), dpi=DPI)
+    ax = fig.subplots()
+    ax.plot([1, 2], [1, 2], "o-", label="a")
+    ax.set_title("a")
+    ax.set_xlabel("a")
+    ax.legend(fontsize=8)
+    fig.suptitle("a")
+    png(fig)
+
+
 def fit_around_axes(fig: Figure, ax: Axes) -> None:
     """Resize ``fig`` around its axes (kept at their size) so that what is drawn outside them (tick labels,
     axis labels, title, a legend beside them) fits with :data:`PAD_IN` to spare: the figure a tight bounding

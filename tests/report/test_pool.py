@@ -1,8 +1,10 @@
 """The figure pool (ipeep.report.pool): results, errors and a dying worker reach the futures; nothing hangs.
 
-The jobs here are functions of the standard library, so the tests fork but never import matplotlib.
+The jobs here are functions of the standard library or of small modules the tests write, so the tests fork but
+never import matplotlib.
 """
 
+import sys
 import time
 from concurrent.futures import CancelledError
 
@@ -42,3 +44,41 @@ def test_closing_on_an_error_cancels_what_was_not_drawn():
         raise KeyError("the review failed")
     with pytest.raises(CancelledError):
         slow[-1].result(timeout=30)
+
+
+WARMING_MODULE = '''
+import os
+WARMED = []
+def warm_up():
+    WARMED.append(os.getpid())
+def warmed():
+    return list(WARMED), os.getpid()
+'''
+
+
+def test_the_warm_up_runs_once_before_the_workers_which_inherit_it(tmp_path, monkeypatch):
+    (tmp_path / "ipeep_test_warming.py").write_text(WARMING_MODULE)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with FigurePool("ipeep_test_warming", workers=2) as pool:
+        answers = [f.result(timeout=30) for f in [pool.render("warmed") for _ in range(8)]]
+    warmed = {tuple(w) for w, _ in answers}
+    assert len(warmed) == 1 and len(next(iter(warmed))) == 1  # one warm-up, seen by every worker
+    assert next(iter(warmed))[0] not in {pid for _, pid in answers}  # done in the first process, not a worker
+    assert "ipeep_test_warming" not in sys.modules  # and never in this process
+
+
+def test_a_failing_warm_up_fails_every_figure(tmp_path, monkeypatch):
+    (tmp_path / "ipeep_test_cold.py").write_text("def warm_up():\n    raise OSError('no fonts')\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with FigurePool("ipeep_test_cold") as pool:
+        with pytest.raises(OSError, match="no fonts"):
+            pool.render("anything").result(timeout=30)
+
+
+def test_shared_modules_are_imported_here_before_the_pool_starts():
+    sys.modules.pop("xml.dom.minidom", None)
+    with FigurePool("math", shared=("xml.dom.minidom",)) as pool:
+        assert "xml.dom.minidom" in sys.modules
+        assert pool.render("sqrt", 4.0).result(timeout=30) == 2.0
+    with pytest.raises(ModuleNotFoundError):
+        FigurePool("math", shared=("ipeep_no_such_module",))
