@@ -128,12 +128,24 @@ def load_document(path: str | Path) -> dict[str, Any]:
         duplicate key (naming both lines), or not a mapping.
     """
     path = Path(path)
-    name = str(path)
+    return document_from_bytes(read_input_bytes(path), path)
+
+
+def document_from_bytes(content: bytes, path: str | Path) -> dict[str, Any]:
+    """:func:`load_document` of the bytes already read from ``path`` (its suffix picks the format, its name labels
+    the messages).
+
+    Raises
+    ------
+    InputError
+        Not UTF-8, malformed, a duplicate key, or not a mapping (as :func:`load_document`).
+    """
+    path = Path(path)
     try:
-        text = read_input_bytes(path).decode("utf-8")
+        text = content.decode("utf-8")
     except UnicodeDecodeError:
-        raise InputError("file is not UTF-8 text", file=name) from None
-    return parse_text(text, path.suffix.lower(), name)
+        raise InputError("file is not UTF-8 text", file=str(path)) from None
+    return parse_text(text, path.suffix.lower(), str(path))
 
 
 class _Refused(yaml.YAMLError):
@@ -380,7 +392,27 @@ def load(path: str | Path, model: type[BaseModel] | None = None) -> BaseModel:
         references inside a study are resolved by :func:`ipeep.io.study.load_study`.
     """
     path = find_input(path, bundled_folder(model))
-    data = load_document(path)
+    return load_from_bytes(read_input_bytes(path), path, model)
+
+
+def load_from_bytes(content: bytes, path: str | Path, model: type[BaseModel] | None = None) -> BaseModel:
+    """:func:`load` of the bytes already read from the file ``path`` (which names it in the messages).
+
+    Parameters
+    ----------
+    content : bytes
+        The file's contents.
+    path : str or Path
+        The file they were read from: its suffix picks the format.
+    model : pydantic model class, optional
+        The expected schema; default chosen by the document's ``kind``.
+
+    Raises
+    ------
+    InputError
+        As :func:`load`, each problem naming ``path``.
+    """
+    data = document_from_bytes(content, path)
     obj = parse(data, model, file=str(path))
     from ipeep.uncertainty.inputs import check_stated_uncertainties
 

@@ -1,4 +1,8 @@
-"""Resolve a study file: load its corridor, baseline and candidate trainsets (paths relative to the study)."""
+"""Resolve a study file: load its corridor, baseline and candidate trainsets (paths relative to the study).
+
+Each file is read every time, and validated again only when its bytes changed (:func:`ipeep.io.kept.load_kept`):
+a study loaded again from unchanged files holds the same validated objects.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ipeep.errors import InputError, Problem
-from ipeep.io.loader import bundled_folder, find_input, load, resolve_reference
+from ipeep.io.kept import load_kept
+from ipeep.io.loader import bundled_folder, find_input, resolve_reference
 from ipeep.model import Corridor, Study, Trainset
 
 
@@ -37,7 +42,7 @@ def load_study(path: str | Path) -> LoadedStudy:
         The study or any file it names is missing or invalid; each problem names its file.
     """
     path = find_input(path, "studies")
-    study = load(path, Study)
+    study = load_kept(path, Study)
     base = path.parent
     problems: list[Problem] = []
     files: dict[str, Path] = {}
@@ -50,7 +55,7 @@ def load_study(path: str | Path) -> LoadedStudy:
             return None
         files[field] = target
         try:
-            return load(target, model)
+            return load_kept(target, model)
         except InputError as exc:
             problems.extend(exc.in_file(str(target)).problems)
             return None

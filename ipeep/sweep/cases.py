@@ -28,7 +28,8 @@ from pydantic import BaseModel
 
 from ipeep.economics.study import TripFigures, trainset_cost, trip_from_run
 from ipeep.errors import InputError, Problem
-from ipeep.io.loader import dump, load, parse, resolve_reference
+from ipeep.io.kept import load_kept
+from ipeep.io.loader import dump, parse, resolve_reference
 from ipeep.io.study import load_study
 from ipeep.model import Corridor, Economics, Trainset
 from ipeep.sweep.plan import FILE_AXES, Case, RunOptions, SweepPlan
@@ -157,14 +158,53 @@ class SweepContext:
     study_trainsets: dict[str, Trainset] = field(default_factory=dict)
 
     def fingerprint(self) -> str:
-        """A hash of everything a finished case's record depends on besides its overrides."""
+        """A hash of everything a finished case's record depends on besides its overrides.
+
+        It hashes the canonical JSON (sorted keys, compact) of ``{"trainset": dump(trainset), "corridor": ...,
+        "economics": ..., "options": ..., "outputs": [...], "study_trainsets": {name: dump(...)},
+        "case_function": "module.name"}``, put together from each model's own canonical JSON
+        (:func:`canonical_json`, made once per model object while kept).
+        """
         fn = self.case_function
-        parts = {"trainset": dump(self.trainset), "corridor": dump(self.corridor),
-                 "economics": dump(self.economics), "options": dump(self.options), "outputs": list(self.outputs),
-                 "study_trainsets": {k: dump(v) for k, v in sorted(self.study_trainsets.items())},
-                 "case_function": f"{fn.__module__}.{fn.__qualname__}"}
-        text = json.dumps(parts, sort_keys=True, separators=(",", ":"))
-        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+        trainsets = _json_object({k: canonical_json(v) for k, v in sorted(self.study_trainsets.items())})
+        parts = {"trainset": canonical_json(self.trainset), "corridor": canonical_json(self.corridor),
+                 "economics": canonical_json(self.economics), "options": _canonical(dump(self.options)),
+                 "outputs": _canonical(list(self.outputs)), "study_trainsets": trainsets,
+                 "case_function": _canonical(f"{fn.__module__}.{fn.__qualname__}")}
+        return hashlib.sha256(_json_object(parts).encode("utf-8")).hexdigest()[:16]
+
+
+def _canonical(value: Any) -> str:
+    return json.dumps(value, sort_keys=True, separators=(",", ":"))
+
+
+def _json_object(members: Mapping[str, str]) -> str:
+    """The canonical JSON of a mapping whose values are given as their canonical JSON texts: the same text as
+    ``_canonical`` of the mapping of the values."""
+    return "{" + ",".join(f"{_canonical(k)}:{members[k]}" for k in sorted(members)) + "}"
+
+
+JSON_KEPT = 16
+"""Models whose canonical JSON :func:`canonical_json` keeps (the most recently used)."""
+_json_kept: OrderedDict[int, tuple[BaseModel, str]] = OrderedDict()
+_json_lock = threading.Lock()
+
+
+def canonical_json(model: BaseModel) -> str:
+    """The canonical JSON (sorted keys, compact) of :func:`ipeep.io.loader.dump` of a model, made once per model
+    object while kept: the models are frozen, and an unchanged input file gives back the same object
+    (:func:`ipeep.io.kept.load_kept`), so sweeps of the same base do not dump it again."""
+    with _json_lock:
+        held = _json_kept.get(id(model))
+        if held is not None and held[0] is model:
+            _json_kept.move_to_end(id(model))
+            return held[1]
+    text = _canonical(dump(model))
+    with _json_lock:
+        _json_kept[id(model)] = (model, text)
+        while len(_json_kept) > JSON_KEPT:
+            _json_kept.popitem(last=False)
+    return text
 
 
 def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction | None = None) -> SweepContext:
@@ -203,9 +243,9 @@ def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction
         study_trainsets = {t.name: t for t in study.trainsets}
         defaults = {"use_curve_speeds": study.study.use_curve_speeds, "load_factor": study.study.load_factor}
     else:
-        trainset = _loaded(lambda: load(resolve_reference(folder, base.trainset, "trainsets"), Trainset),
+        trainset = _loaded(lambda: load_kept(resolve_reference(folder, base.trainset, "trainsets"), Trainset),
                            "base.trainset", file)
-        corridor = _loaded(lambda: load(resolve_reference(folder, base.corridor, "corridors"), Corridor),
+        corridor = _loaded(lambda: load_kept(resolve_reference(folder, base.corridor, "corridors"), Corridor),
                            "base.corridor", file)
         economics, study_trainsets = Economics(), {}
         defaults = {"use_curve_speeds": True, "load_factor": None}
@@ -404,7 +444,7 @@ def _chosen(context: SweepContext, root: str, choice: Any, cache: CaseCache) -> 
                 if root == "trainset" and context.study_trainsets else ""
             raise InputError(f"{choice!r} is not a file ({target}){known}", field=root, file=context.file)
         try:
-            found = cache.keep_model(key, load(target, _MODELS[root]))
+            found = cache.keep_model(key, load_kept(target, _MODELS[root]))
         except InputError as exc:
             raise exc.in_file(str(target)) from None
     return found

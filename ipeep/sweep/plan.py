@@ -29,6 +29,7 @@ import json
 import math
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -262,6 +263,12 @@ def si_value(path: str, value: Any) -> Any:
     """
     if path in FILE_AXES or not isinstance(value, str) or not _NUMBER_START.match(value):
         return value
+    return _si_text(value)
+
+
+@lru_cache(maxsize=1024)
+def _si_text(value: str) -> Any:
+    """:func:`si_value` of a text that starts with a number (parsed once per text: pint is slow)."""
     try:
         check_quantity_text(value)
         q = registry().Quantity(value.strip())

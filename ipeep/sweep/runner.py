@@ -59,7 +59,8 @@ def check_axes(context: SweepContext, plan: SweepPlan) -> None:
 
 def base_values(context: SweepContext, plan: SweepPlan) -> dict[str, Any]:
     """The baseline's value of every axis (SI numbers for quantities, text otherwise, None if unset)."""
-    docs = {root: dump(getattr(context, root)) for root in ("trainset", "corridor", "economics", "options")}
+    roots = {axis.path.split(".", 1)[0] for axis in plan.axes if axis.path not in FILE_AXES}
+    docs = {root: dump(getattr(context, root)) for root in sorted(roots)}
     out: dict[str, Any] = {}
     for axis in plan.axes:
         if axis.path in FILE_AXES:
@@ -83,20 +84,10 @@ def results_table(plan: SweepPlan, cases: list[Case], records: dict[str, dict[st
     """Columns and rows of the results: id, baseline flag, axis values (SI), outputs, error; in case order."""
     axes = [a.path for a in plan.axes]
     columns = ("case_id", "baseline", *axes, *plan.outputs, "error")
-    parsed: dict[tuple[str, str], Any] = {}
-
-    def axis_value(path: str, value: Any) -> Any:
-        """:func:`si_value`, each distinct quantity text of an axis parsed once."""
-        if not isinstance(value, str):
-            return si_value(path, value)
-        if (path, value) not in parsed:
-            parsed[path, value] = si_value(path, value)
-        return parsed[path, value]
-
     rows = []
     for case in cases:
         rec = records[case.id]
-        values = [axis_value(p, case.overrides[p]) if p in case.overrides else baseline[p] for p in axes]
+        values = [si_value(p, case.overrides[p]) if p in case.overrides else baseline[p] for p in axes]
         outs = rec.get("outputs") or {}
         rows.append((case.id, case.baseline, *values, *(outs.get(p) for p in plan.outputs), rec.get("error")))
     return columns, tuple(rows)
