@@ -14,6 +14,7 @@ every time).
 from __future__ import annotations
 
 import hashlib
+import os
 import threading
 from collections import OrderedDict
 from pathlib import Path
@@ -55,7 +56,7 @@ def load_kept(path: str | Path, model: type[BaseModel] | None = None) -> BaseMod
     path = find_input(path, bundled_folder(model))
     content = read_input_bytes(path)
     digest = hashlib.sha256(content).digest()
-    key = (str(path.resolve()), model)
+    key = (os.path.abspath(path), model)  # only finds the entry: the hash decides whether it is still good
     with _lock:
         held = _kept.get(key)
         if held is not None and held[0] == digest:

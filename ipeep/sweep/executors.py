@@ -11,6 +11,8 @@ only when a Dask executor is made.
 
 from __future__ import annotations
 
+import copy
+import hashlib
 import importlib.util
 import itertools
 import math
@@ -18,6 +20,7 @@ import multiprocessing
 import os
 import pickle
 import secrets
+from collections import OrderedDict
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent import futures
 from dataclasses import dataclass
@@ -53,32 +56,49 @@ def default_chunk_size(cases: int, workers: int) -> int:
 
 @dataclass(frozen=True)
 class Shipped:
-    """A sweep context pickled once by the parent, with a token new to each sweep.
+    """A sweep context pickled once by the parent, with a token new to each sweep and a hash of the bytes.
 
     Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
     only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
     and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
-    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
-    the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
+    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random: a sweep run
+    again on the same pool starts from a new context object and computes every case again. Its models are those
+    the worker unpickled for an earlier sweep when the bytes are the same (``key``, their SHA-256), so a warm
+    pool does not rebuild an unchanged base, nor what its workers worked out from the models (a route's grids).
     """
 
     token: str
+    key: str
     payload: bytes
 
     @classmethod
     def of(cls, context: Any) -> Shipped:
-        return cls(secrets.token_hex(16), pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL))
+        payload = pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL)
+        return cls(secrets.token_hex(16), hashlib.sha256(payload).hexdigest(), payload)
 
 
+CONTEXTS_KEPT = 2
+"""Unpickled contexts a worker keeps by the hash of their bytes (the most recently used)."""
 _received: dict[str, Any] = {}
-"""The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
+"""The context of the sweep this worker process ran last, by token (one at a time: a pool runs one sweep at a
+time)."""
+_unpickled: OrderedDict[str, Any] = OrderedDict()
+"""Contexts this worker unpickled, by the hash of their bytes (at most :data:`CONTEXTS_KEPT`)."""
 
 
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
-    """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
+    """``fn(context, chunk)`` in a worker; the context is made once per sweep (token), a shallow copy of the one
+    unpickled from the same bytes before (unpickled now if the bytes are new here)."""
     context = _received.get(shipped.token)
     if context is None:
-        context = pickle.loads(shipped.payload)
+        base = _unpickled.get(shipped.key)
+        if base is None:
+            base = _unpickled[shipped.key] = pickle.loads(shipped.payload)
+            while len(_unpickled) > CONTEXTS_KEPT:
+                _unpickled.popitem(last=False)
+        else:
+            _unpickled.move_to_end(shipped.key)
+        context = copy.copy(base)  # a new object per sweep: its case cache starts empty
         _received.clear()
         _received[shipped.token] = context
     return fn(context, chunk)

@@ -72,3 +72,9 @@ def late_baseline_run(inputs: CaseInputs) -> dict:
     out = pid_run(inputs)
     out["process"].update(started=started, ended=time.time())
     return out
+
+
+def stamped_run(inputs: CaseInputs) -> dict:
+    """:func:`fake_run` with a stamp new to each call (output ``process.stamp``: the process id and a clock
+    reading in nanoseconds), so a test sees which results were computed afresh."""
+    return {**fake_run(inputs), "process": {"stamp": f"{os.getpid()}:{time.perf_counter_ns()}"}}

@@ -10,11 +10,12 @@ import yaml
 from ipeep.data import path as bundled
 from ipeep.sweep import cases as case_module
 from ipeep.sweep.cases import CaseCache, build_context, case_inputs, curve_speeds
+from ipeep.sweep import executors
 from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call_shipped
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
 from tests.conftest import CORRIDOR
-from tests.sweep.fakes import late_baseline_run, pid_run, worker_state
+from tests.sweep.fakes import late_baseline_run, pid_run, stamped_run, worker_state
 
 
 def echo(context: object, chunk: list) -> list:
@@ -29,6 +30,26 @@ def test_a_shipped_context_is_unpickled_once_per_sweep():
     assert a == context and a is not context and b is a  # the chunks of one sweep share one copy
     again = call_shipped(echo, Shipped.of(context), [3])[0]
     assert again == context and again is not a  # another sweep (even of the same context) starts afresh
+    assert again["base"] is a["base"]  # ... with the models unpickled from the same bytes before
+    changed = call_shipped(echo, Shipped.of({"base": [1.0, 3.0]}), [4])[0]
+    assert changed == {"base": [1.0, 3.0]}  # other bytes are unpickled
+    for i in range(executors.CONTEXTS_KEPT):
+        call_shipped(echo, Shipped.of({"base": [float(i)]}), [5])
+    assert call_shipped(echo, Shipped.of(context), [6])[0]["base"] is not a["base"]  # bounded: it had gone
+
+
+def test_a_sweep_run_again_on_a_warm_pool_computes_every_case_again(write_plan, base_dir, tmp_path):
+    """The workers keep the models of an unchanged base from one sweep to the next, never the results."""
+    outputs = ["summary.run_time_s", "process.stamp"]
+    plan = write_plan(axes=[{"path": "trainset.operation.max_acceleration",
+                             "values": ["0.4 m/s^2", "0.6 m/s^2", "0.8 m/s^2"]}], outputs=outputs)
+    with PoolExecutor(2) as pool:
+        first, second = (run_sweep(plan, tmp_path / f"{name}.csv", executor=pool, case_function=stamped_run)
+                         for name in "ab")
+    column = first.columns.index("process.stamp")
+    assert [r[:column] for r in first.rows] == [r[:column] for r in second.rows] and second.computed == 4
+    stamps = [r[column] for r in first.rows + second.rows]
+    assert len(set(stamps)) == 8  # every case of the second sweep was run again
 
 
 def test_pool_workers_start_with_units_kernels_and_modules_loaded():
