@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import inspect
 import json
+import pickle
 import threading
 import time
 import weakref
@@ -157,6 +158,17 @@ class SweepContext:
     case_function: CaseFunction = simulate_case
     study_trainsets: dict[str, Trainset] = field(default_factory=dict)
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickled with each base model as the bytes it was pickled to once (:class:`Packed`): a sweep of an
+        unchanged base (the same model objects, :func:`ipeep.io.kept.load_kept`) is not pickled again, and a
+        worker that unpickled the same bytes before gets back the same models, with what it worked out from them
+        (a route's grids, curve speeds). Every unpickling makes a new context, so a sweep's case cache
+        (:func:`chunk_cache`) starts empty."""
+        trainsets = {name: Packed.of(t) for name, t in self.study_trainsets.items()}
+        return (_unpacked_context, (self.file, self.folder, Packed.of(self.trainset), Packed.of(self.corridor),
+                                    Packed.of(self.economics), self.options, self.outputs, self.case_function,
+                                    trainsets))
+
     def fingerprint(self) -> str:
         """A hash of everything a finished case's record depends on besides its overrides.
 
@@ -184,27 +196,65 @@ def _json_object(members: Mapping[str, str]) -> str:
     return "{" + ",".join(f"{_canonical(k)}:{members[k]}" for k in sorted(members)) + "}"
 
 
-JSON_KEPT = 16
-"""Models whose canonical JSON :func:`canonical_json` keeps (the most recently used)."""
-_json_kept: OrderedDict[int, tuple[BaseModel, str]] = OrderedDict()
-_json_lock = threading.Lock()
+MODELS_KEPT = 16
+"""Models whose canonical JSON (:func:`canonical_json`) or pickled bytes (:meth:`Packed.of`) are kept, and models
+kept by the hash of those bytes (:meth:`Packed.model`): each the most recently used."""
+_json_kept: OrderedDict[Any, Any] = OrderedDict()
+_packed: OrderedDict[Any, Any] = OrderedDict()
+_unpacked: OrderedDict[Any, Any] = OrderedDict()
+_memo_lock = threading.Lock()
+
+
+def _memo(held: OrderedDict[Any, Any], key: Any, make: Callable[[], Any], valid: Callable[[Any], bool]) -> Any:
+    """``held[key]`` if ``valid`` of it, else ``make()``, kept there; the :data:`MODELS_KEPT` most recent kept."""
+    with _memo_lock:
+        found = held.get(key)
+        if found is not None and valid(found):
+            held.move_to_end(key)
+            return found
+    found = make()
+    with _memo_lock:
+        held[key] = found
+        held.move_to_end(key)
+        while len(held) > MODELS_KEPT:
+            held.popitem(last=False)
+    return found
 
 
 def canonical_json(model: BaseModel) -> str:
     """The canonical JSON (sorted keys, compact) of :func:`ipeep.io.loader.dump` of a model, made once per model
     object while kept: the models are frozen, and an unchanged input file gives back the same object
     (:func:`ipeep.io.kept.load_kept`), so sweeps of the same base do not dump it again."""
-    with _json_lock:
-        held = _json_kept.get(id(model))
-        if held is not None and held[0] is model:
-            _json_kept.move_to_end(id(model))
-            return held[1]
-    text = _canonical(dump(model))
-    with _json_lock:
-        _json_kept[id(model)] = (model, text)
-        while len(_json_kept) > JSON_KEPT:
-            _json_kept.popitem(last=False)
-    return text
+    return _memo(_json_kept, id(model), lambda: (model, _canonical(dump(model))), lambda held: held[0] is model)[1]
+
+
+@dataclass(frozen=True)
+class Packed:
+    """A validated model pickled once, with the SHA-256 of its bytes (how a :class:`SweepContext` travels)."""
+
+    digest: str
+    data: bytes
+
+    @classmethod
+    def of(cls, model: BaseModel) -> Packed:
+        """The model's bytes, pickled once per model object while kept (the models are frozen)."""
+        def make() -> tuple[BaseModel, Packed]:
+            data = pickle.dumps(model, protocol=pickle.HIGHEST_PROTOCOL)
+            return model, cls(hashlib.sha256(data).hexdigest(), data)
+
+        return _memo(_packed, id(model), make, lambda held: held[0] is model)[1]
+
+    def model(self) -> BaseModel:
+        """The model of these bytes: the one unpickled from the same bytes before while kept, else unpickled."""
+        return _memo(_unpacked, self.digest, lambda: pickle.loads(self.data), lambda held: True)
+
+
+def _unpacked_context(file: str, folder: Path, trainset: Packed, corridor: Packed, economics: Packed,
+                      options: RunOptions, outputs: tuple[str, ...], case_function: CaseFunction,
+                      study_trainsets: dict[str, Packed]) -> SweepContext:
+    """A :class:`SweepContext` from what its ``__reduce__`` gave."""
+    return SweepContext(file, folder, trainset.model(), corridor.model(), economics.model(), options, outputs,
+                        case_function, {name: t.model() for name, t in study_trainsets.items()})
 
 
 def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction | None = None) -> SweepContext:

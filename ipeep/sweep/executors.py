@@ -11,8 +11,6 @@ only when a Dask executor is made.
 
 from __future__ import annotations
 
-import copy
-import hashlib
 import importlib.util
 import itertools
 import math
@@ -20,7 +18,6 @@ import multiprocessing
 import os
 import pickle
 import secrets
-from collections import OrderedDict
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent import futures
 from dataclasses import dataclass
@@ -34,9 +31,13 @@ ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
 
 IN_FLIGHT_PER_WORKER = 2
 CHUNKS_PER_WORKER = 8
-"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`): enough
-that the last chunks leave little tail, and a small plan runs in chunks of one case, spread over every worker."""
+"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`, or
+shorter than :data:`MIN_CHUNK`): enough that the last chunks leave little tail."""
 MAX_CHUNK = 64
+MIN_CHUNK = 2
+"""Cases per chunk at least, once a plan has that many for every worker twice over: a chunk's round trip costs
+the parent about 0.5 ms of CPU on this machine (submitting, the pool's threads, its result, a journal append),
+a sixth of a case; a smaller plan runs in chunks of one case, spread over every worker."""
 PRELOAD = ("ipeep.sweep.preload",)
 """Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
 
@@ -49,56 +50,42 @@ def chunked(items: Sequence[T], size: int) -> list[list[T]]:
 
 
 def default_chunk_size(cases: int, workers: int) -> int:
-    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each (small per-chunk
-    overhead: the context goes to each worker once per sweep; fair balance)."""
-    return max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * max(1, workers)))))
+    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each, and at least
+    :data:`MIN_CHUNK` when every worker still gets two chunks of that size (small per-chunk overhead: the
+    context goes to each worker once per sweep; fair balance)."""
+    workers = max(1, workers)
+    size = max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * workers))))
+    return max(size, MIN_CHUNK) if cases >= 2 * MIN_CHUNK * workers else size
 
 
 @dataclass(frozen=True)
 class Shipped:
-    """A sweep context pickled once by the parent, with a token new to each sweep and a hash of the bytes.
+    """A sweep context pickled once by the parent, with a token new to each sweep.
 
     Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
     only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
     and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
-    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random: a sweep run
-    again on the same pool starts from a new context object and computes every case again. Its models are those
-    the worker unpickled for an earlier sweep when the bytes are the same (``key``, their SHA-256), so a warm
-    pool does not rebuild an unchanged base, nor what its workers worked out from the models (a route's grids).
+    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
+    the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
     """
 
     token: str
-    key: str
     payload: bytes
 
     @classmethod
     def of(cls, context: Any) -> Shipped:
-        payload = pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL)
-        return cls(secrets.token_hex(16), hashlib.sha256(payload).hexdigest(), payload)
+        return cls(secrets.token_hex(16), pickle.dumps(context, protocol=pickle.HIGHEST_PROTOCOL))
 
 
-CONTEXTS_KEPT = 2
-"""Unpickled contexts a worker keeps by the hash of their bytes (the most recently used)."""
 _received: dict[str, Any] = {}
-"""The context of the sweep this worker process ran last, by token (one at a time: a pool runs one sweep at a
-time)."""
-_unpickled: OrderedDict[str, Any] = OrderedDict()
-"""Contexts this worker unpickled, by the hash of their bytes (at most :data:`CONTEXTS_KEPT`)."""
+"""The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
 
 
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
-    """``fn(context, chunk)`` in a worker; the context is made once per sweep (token), a shallow copy of the one
-    unpickled from the same bytes before (unpickled now if the bytes are new here)."""
+    """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
     context = _received.get(shipped.token)
     if context is None:
-        base = _unpickled.get(shipped.key)
-        if base is None:
-            base = _unpickled[shipped.key] = pickle.loads(shipped.payload)
-            while len(_unpickled) > CONTEXTS_KEPT:
-                _unpickled.popitem(last=False)
-        else:
-            _unpickled.move_to_end(shipped.key)
-        context = copy.copy(base)  # a new object per sweep: its case cache starts empty
+        context = pickle.loads(shipped.payload)
         _received.clear()
         _received[shipped.token] = context
     return fn(context, chunk)

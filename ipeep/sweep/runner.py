@@ -41,11 +41,15 @@ class SweepResult:
                 "axes": list(self.axes), "outputs": list(self.outputs)}
 
 
-def check_axes(context: SweepContext, plan: SweepPlan) -> None:
-    """Refuse axis paths that name no field (a typo would otherwise fail every case alike)."""
+def check_axes(context: SweepContext, plan: SweepPlan, baseline: dict[str, Any] | None = None) -> None:
+    """Refuse axis paths that name no field (a typo would otherwise fail every case alike).
+
+    An axis whose path leads to a value in the base documents (``baseline``, from :func:`base_values`) names a
+    field; the others are tried on the base with their first value.
+    """
     problems = []
     for i, axis in enumerate(plan.axes):
-        if axis.path in FILE_AXES:
+        if axis.path in FILE_AXES or (baseline is not None and baseline.get(axis.path) is not None):
             continue
         values = axis.values if axis.values is not None else [None]
         try:
@@ -172,7 +176,8 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
     plan = load_plan(plan_file)
     context = build_context(plan, plan_file, case_function)
     cases = expand(plan, file=str(plan_file))
-    check_axes(context, plan)
+    baseline = base_values(context, plan)
+    check_axes(context, plan, baseline)
     with Journal(journal_path(output), context.fingerprint(), restart=restart) as journal:
         done = {k: r for k, r in journal.records.items() if not (retry_failed and r.get("error"))}
         todo = [c for c in cases if c.id not in done]
@@ -206,7 +211,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
         finally:
             if own:
                 executor.close()
-        columns, rows = results_table(plan, cases, journal.records, base_values(context, plan))
+        columns, rows = results_table(plan, cases, journal.records, baseline)
     write_table(output, columns, rows)
     failed = sum(1 for r in rows if r[-1] is not None)
     return SweepResult(output, journal_path(output), executor.description, len(cases), len(cases) - skipped,

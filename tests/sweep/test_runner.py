@@ -40,7 +40,10 @@ def journal_cases(output: Path) -> list[str]:
 def test_chunking():
     assert chunked(list(range(5)), 2) == [[0, 1], [2, 3], [4]]
     assert default_chunk_size(1000, 2) == 63 and default_chunk_size(2000, 2) == 64
-    assert default_chunk_size(16, 2) == 1 and default_chunk_size(17, 2) == 2 and default_chunk_size(0, 2) == 1
+    assert default_chunk_size(17, 2) == 2 and default_chunk_size(0, 2) == 1
+    # a small plan: chunks of two cases once every worker gets two of them, else of one
+    assert default_chunk_size(9, 2) == 2 and default_chunk_size(8, 2) == 2 and default_chunk_size(7, 2) == 1
+    assert default_chunk_size(3, 1) == 1 and default_chunk_size(4, 1) == 2
     with pytest.raises(InputError):
         chunked([1], 0)
 

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import pickle
+import shutil
 from pathlib import Path
 
 import yaml
@@ -10,7 +12,6 @@ import yaml
 from ipeep.data import path as bundled
 from ipeep.sweep import cases as case_module
 from ipeep.sweep.cases import CaseCache, build_context, case_inputs, curve_speeds
-from ipeep.sweep import executors
 from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call_shipped
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
@@ -30,12 +31,31 @@ def test_a_shipped_context_is_unpickled_once_per_sweep():
     assert a == context and a is not context and b is a  # the chunks of one sweep share one copy
     again = call_shipped(echo, Shipped.of(context), [3])[0]
     assert again == context and again is not a  # another sweep (even of the same context) starts afresh
-    assert again["base"] is a["base"]  # ... with the models unpickled from the same bytes before
-    changed = call_shipped(echo, Shipped.of({"base": [1.0, 3.0]}), [4])[0]
-    assert changed == {"base": [1.0, 3.0]}  # other bytes are unpickled
-    for i in range(executors.CONTEXTS_KEPT):
-        call_shipped(echo, Shipped.of({"base": [float(i)]}), [5])
-    assert call_shipped(echo, Shipped.of(context), [6])[0]["base"] is not a["base"]  # bounded: it had gone
+
+
+def test_a_context_pickled_again_brings_back_the_same_models_until_its_files_change(tmp_path, monkeypatch):
+    """Sweeps of an unchanged base send the same bytes, and unpickle to new contexts sharing the models."""
+    for folder in ("studies", "corridors", "trainsets"):
+        shutil.copytree(bundled("studies/nec.yaml").parents[1] / folder, tmp_path / folder)
+    plan = plan_file(tmp_path, [{"path": "trainset.tilt_permitted_unbalance", "values": ["3 in"]}],
+                     ["summary.run_time_s"])
+    plan.write_text(plan.read_text().replace(str(bundled("studies/nec.yaml")), "studies/nec.yaml"))
+    first = build_context(load_plan(plan), plan)
+    second = build_context(load_plan(plan), plan)
+    assert pickle.dumps(first) == pickle.dumps(second)
+    a, b = pickle.loads(pickle.dumps(first)), pickle.loads(pickle.dumps(second))
+    assert a is not b and a.trainset is b.trainset and a.corridor is b.corridor
+    assert a.study_trainsets["APT-P"] is b.study_trainsets["APT-P"] and a.options == first.options
+    assert a.trainset == first.trainset and a.trainset is not first.trainset  # a copy of the parent's model
+    assert a.fingerprint() == first.fingerprint()
+    train = tmp_path / "trainsets" / "metroliner.yaml"
+    train.write_text(train.read_text().replace("max_speed: 120 mph", "max_speed: 110 mph"))
+    changed = pickle.loads(pickle.dumps(build_context(load_plan(plan), plan)))
+    assert changed.trainset is not a.trainset and changed.trainset.max_speed < a.trainset.max_speed
+    assert changed.corridor is a.corridor
+    monkeypatch.setattr(case_module, "MODELS_KEPT", 2)
+    pickle.loads(pickle.dumps(changed))  # the corridor and a trainset are the two most recent
+    assert pickle.loads(pickle.dumps(first)).corridor is not a.corridor  # bounded: it had gone
 
 
 def test_a_sweep_run_again_on_a_warm_pool_computes_every_case_again(write_plan, base_dir, tmp_path):
