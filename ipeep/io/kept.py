@@ -17,7 +17,9 @@ import hashlib
 import os
 import threading
 from collections import OrderedDict
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from pydantic import BaseModel
 
@@ -28,7 +30,7 @@ FILES_KEPT = 32
 KEPT_BYTES = 16_000_000
 """Most bytes of file content the kept files may add up to; a file larger than this is not kept."""
 
-_kept: OrderedDict[tuple[str, type[BaseModel] | None], tuple[bytes, int, BaseModel]] = OrderedDict()
+_kept: OrderedDict[tuple[str, type[BaseModel] | None, Any], tuple[bytes, int, BaseModel]] = OrderedDict()
 _lock = threading.Lock()
 
 
@@ -53,16 +55,40 @@ def load_kept(path: str | Path, model: type[BaseModel] | None = None) -> BaseMod
     InputError
         As :func:`~ipeep.io.loader.load`, each problem naming the file.
     """
-    path = find_input(path, bundled_folder(model))
+    return read_kept(find_input(path, bundled_folder(model)), model, load_from_bytes)
+
+
+Build = Callable[[bytes, Path, "type[BaseModel] | None"], BaseModel]
+"""How a file's bytes become a validated object: ``build(content, path, model)``."""
+
+
+def read_kept(path: Path, model: type[BaseModel] | None, build: Build) -> BaseModel:
+    """``build(content, path, model)`` of the bytes of the file ``path``, kept while they stay the same.
+
+    Parameters
+    ----------
+    path : Path
+        The file, read every time (bounded: :func:`ipeep.io.loader.read_input_bytes`).
+    model : pydantic model class or None
+        The schema, passed to ``build``.
+    build : callable
+        Validates the bytes (e.g. :func:`ipeep.io.loader.load_from_bytes`); part of the key, with the file's
+        absolute path and the schema.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read, or ``build`` refuses it.
+    """
     content = read_input_bytes(path)
     digest = hashlib.sha256(content).digest()
-    key = (os.path.abspath(path), model)  # only finds the entry: the hash decides whether it is still good
+    key = (os.path.abspath(path), model, build)  # only finds the entry: the hash decides whether it still holds
     with _lock:
         held = _kept.get(key)
         if held is not None and held[0] == digest:
             _kept.move_to_end(key)
             return held[2]
-    obj = load_from_bytes(content, path, model)
+    obj = build(content, path, model)
     if len(content) <= KEPT_BYTES:
         with _lock:
             _kept[key] = (digest, len(content), obj)

@@ -253,7 +253,8 @@ def parse_text(text: str, suffix: str, name: str = "") -> dict[str, Any]:
     return data
 
 
-def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: str = "") -> BaseModel:
+def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: str = "",
+          nominal: bool = True) -> BaseModel:
     """Validate a mapping against ``model`` (default: chosen by its ``kind`` field).
 
     Parameters
@@ -264,6 +265,10 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
         The schema; default the one named by ``data["kind"]`` (:func:`input_kinds`).
     file : str
         File name for the messages.
+    nominal : bool
+        Replace each uncertain quantity (``{value: ..., uncertainty: ...}``) by its nominal value first
+        (:func:`ipeep.uncertainty.inputs.nominal_document`); False skips that walk for a document known to hold
+        none (e.g. one dumped from a validated model, with plain values set in it).
 
     Raises
     ------
@@ -283,7 +288,7 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
     from ipeep.uncertainty.inputs import nominal_document
 
     try:
-        return model.model_validate(nominal_document(data))
+        return model.model_validate(nominal_document(data) if nominal else data)
     except ValidationError as exc:
         raise InputError([_problem(err, model, file, data) for err in exc.errors()]) from None
     except RecursionError:

@@ -467,8 +467,9 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
                 doc = cache.shallow(base)
                 for rest, value in by_root[root].items():
                     _set_path(doc, rest, value, f"{root}.{rest}", context.file, cache)
-                try:
-                    base = parse(doc, model, file=context.file)
+                try:  # the base documents are dumps of validated models: only an override may be uncertain
+                    base = parse(doc, model, file=context.file,
+                                 nominal=any(isinstance(v, dict | list) for v in by_root[root].values()))
                 except InputError as exc:
                     raise InputError([Problem(p.message, f"{root}.{p.field}" if p.field else root, p.file)
                                       for p in exc.problems]) from None

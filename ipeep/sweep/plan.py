@@ -36,7 +36,8 @@ from typing import Any
 import numpy as np
 
 from ipeep.errors import InputError
-from ipeep.io.loader import load_document, parse
+from ipeep.io.kept import read_kept
+from ipeep.io.loader import document_from_bytes, parse
 from ipeep.model.sweep import (
     DEFAULT_OUTPUTS,
     FILE_AXES,
@@ -82,6 +83,8 @@ def case_id(overrides: dict[str, Any]) -> str:
 def load_plan(path: str | Path) -> SweepPlan:
     """Read and validate a sweep plan file; problems are reported like those of every input file.
 
+    The file is read every time and validated again only when its bytes changed (:func:`ipeep.io.kept.read_kept`).
+
     Parameters
     ----------
     path : str or pathlib.Path
@@ -96,7 +99,14 @@ def load_plan(path: str | Path) -> SweepPlan:
     InputError
         The file is missing or unreadable, or a field is invalid (the error names the file and the field).
     """
-    plan = parse(load_document(path), SweepPlan, file=str(path))
+    plan = read_kept(Path(path), SweepPlan, _plan_from_bytes)
+    assert isinstance(plan, SweepPlan)
+    return plan
+
+
+def _plan_from_bytes(content: bytes, path: Path, model: type[SweepPlan] | None) -> SweepPlan:
+    """The plan validated from a file's bytes (kept by :func:`ipeep.io.kept.read_kept` while they are unchanged)."""
+    plan = parse(document_from_bytes(content, path), model, file=str(path))
     assert isinstance(plan, SweepPlan)
     return plan
 

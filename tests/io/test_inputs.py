@@ -186,3 +186,14 @@ def test_a_bundled_study_loads_by_name_from_python_with_its_bundled_files(tmp_pa
     assert loaded.path == bundled("studies/la-san-diego.yaml")
     assert all(p.is_relative_to(bundled("studies/la-san-diego.yaml").parents[1]) for p in loaded.files.values())
     assert isinstance(load("nec", Study), Study)
+
+
+def test_parse_reads_uncertain_quantities_as_nominal_unless_told_there_are_none(trainset_doc):
+    from ipeep.io.loader import parse
+    from ipeep.model import Trainset
+
+    doc = {**trainset_doc, "max_speed": {"value": "100 mph", "uncertainty": "5 mph"}}
+    assert parse(doc, Trainset).max_speed == pytest.approx(100 * 0.44704, rel=1e-12)
+    with pytest.raises(InputError) as info:  # nominal=False: the document is validated as it is
+        parse(doc, Trainset, nominal=False)
+    assert info.value.problems[0].field.startswith("max_speed")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import os
 
 import numpy as np
 import pytest
@@ -14,6 +15,7 @@ from ipeep.sweep.cases import build_context, case_inputs
 from ipeep.sweep.plan import Axis, SweepPlan, axis_values, case_id, expand, load_plan, si_value
 from ipeep.sweep.runner import check_axes
 from ipeep.units import MPH_M_PER_S, SHORT_TON_KG
+from tests.conftest import CORRIDOR, TRAINSET
 
 
 def plan_of(axes: list, **extra) -> SweepPlan:
@@ -180,3 +182,33 @@ def test_revalidating_along_the_path_equals_parsing_the_whole_dump():
     doc["propulsion"]["rated_power"] = "2500 kW"
     assert changed == parse(doc, Trainset)
     assert train.vehicle_types["f40ph"].empty_mass == pytest.approx(260000 * 0.45359237, rel=1e-12)  # base intact
+
+
+def test_a_plan_file_is_kept_until_its_bytes_change(tmp_path):
+    """Sweeps of an unchanged plan share the validated plan; an edit of the same length and time is seen."""
+    path = tmp_path / "p.yaml"
+    doc = {"kind": "sweep", "name": "p", "base": {"trainset": "t.yaml", "corridor": "c.yaml"},
+           "axes": [{"path": "trainset.max_speed", "values": ["100 mph", "110 mph"]}]}
+    path.write_text(yaml.safe_dump(doc))
+    first = load_plan(path)
+    assert load_plan(path) is first
+    st = path.stat()
+    path.write_text(path.read_text().replace("110 mph", "120 mph"))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+    second = load_plan(path)
+    assert second is not first and second.axes[0].values == ["100 mph", "120 mph"]
+    path.write_text(path.read_text().replace("trainset.max_speed", "trainset.max_sped").replace("kind", "knd"))
+    with pytest.raises(InputError) as info:
+        load_plan(path)
+    assert {p.field for p in info.value.problems} >= {"knd"} and info.value.problems[0].file == str(path)
+
+
+def test_an_uncertain_override_is_read_as_its_nominal_value(tmp_path):
+    (tmp_path / "t.yaml").write_text(yaml.safe_dump(TRAINSET))
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(CORRIDOR))
+    plan = plan_of([{"path": "trainset.max_speed", "values": ["100 mph"]}])
+    context = build_context(plan, tmp_path / "p.yaml")
+    uncertain = {"value": "100 mph", "uncertainty": "5 mph"}
+    inputs = case_inputs(context, {"trainset.max_speed": uncertain})
+    assert inputs.trainset.max_speed == pytest.approx(100 * MPH_M_PER_S, rel=1e-12)
+    assert case_inputs(context, {"trainset.max_speed": "100 mph"}).trainset == inputs.trainset
