@@ -15,6 +15,12 @@ how much of the time the pool gave them work, whatever the machine's load; ``bal
 over the busiest worker's (1 when the work is shared evenly). The parent's fixed part (loading the study,
 validating the plan, the journal) is printed beside its per-case part.
 
+The validated input files, the models pool workers unpickle and what they work out from them (a route's grids,
+curve speeds) are kept by content from one sweep to the next (:mod:`ipeep.io.kept`, :class:`ipeep.sweep.cases.Packed`),
+so a warm pool sweeping an unchanged plan again reads and validates nothing anew; every case is still run. The
+bundled plan is also timed on a copy of its study's files with a comment appended to each before every sweep,
+so that nothing kept by content is used again (``its files changed each time``).
+
 Targets: at least 200 runs per CPU-second on the NEC plan's cases, and both cores busy (runnable and balanced,
 >= 90 %) on the small bundled plan. The same plans in-process on one core (compiled kernels loaded first) are the
 reference. The load average is printed: other work on the machine inflates wall times (CPU seconds much less so).
@@ -67,6 +73,32 @@ def bundled_plan(folder: Path) -> Path:
     return target
 
 
+def changed_plan(folder: Path) -> tuple[Path, list[Path]]:
+    """The bundled plan on a copy of its study's files, and those files (the study, its corridor and trainsets):
+    :func:`edit` changes them before each sweep, so nothing kept by content (the validated files, the models the
+    workers unpickled, the routes and curve speeds worked out from them) is used again."""
+    data = bundled("studies/nec.yaml").parents[1]
+    study = yaml.safe_load(bundled("studies/nec.yaml").read_text())
+    names = ["studies/nec.yaml", study["corridor"][3:], study["baseline"][3:], *(c[3:] for c in study["candidates"])]
+    files = []
+    for name in names:
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        files.append(folder / name)
+        files[-1].write_bytes((data / name).read_bytes())
+    doc = yaml.safe_load(bundled("sweeps/nec-mass.yaml").read_text())
+    doc["base"] = {"study": str(files[0])}
+    target = folder / "nec-mass-changed.yaml"
+    target.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return target, files
+
+
+def edit(files: list[Path], mark: str) -> None:
+    """Append a comment naming ``mark`` to each file: the same models, other bytes."""
+    for file in files:
+        with open(file, "a") as fh:
+            fh.write(f"\n# {mark}\n")
+
+
 def _waits(pids: list[int]) -> dict[int, float]:
     """Time [s] each process was runnable but waiting for a CPU so far (``/proc/PID/task/*/schedstat``)."""
     out = {}
@@ -117,9 +149,14 @@ def measured(plan: Path, output: Path, executor: Executor) -> dict[str, Any]:
     return out
 
 
-def best(plan: Path, folder: Path, executor: Executor, repeat: int, tag: str) -> dict[str, Any]:
-    """The sweep with the least CPU time of ``repeat``."""
-    runs = [measured(plan, folder / f"{tag}-{i}.csv", executor) for i in range(repeat)]
+def best(plan: Path, folder: Path, executor: Executor, repeat: int, tag: str,
+         before: Any = None) -> dict[str, Any]:
+    """The sweep with the least CPU time of ``repeat`` (``before(i)`` called before the i-th, if given)."""
+    runs = []
+    for i in range(repeat):
+        if before is not None:
+            before(i)
+        runs.append(measured(plan, folder / f"{tag}-{i}.csv", executor))
     return min(runs, key=lambda m: m["cpu_s"])
 
 
@@ -155,6 +192,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         small, dense, warm = bundled_plan(folder), dense_plan(folder, args.values), dense_plan(folder, 1, "warm.yaml")
+        changed, files = changed_plan(folder)
         plans = (("bundled nec-mass", small), (f"dense {args.values} x {args.values}", dense))
         jit.compile_now()
         print("in-process (1 core, compiled kernels, reference)")
@@ -168,6 +206,9 @@ def main() -> None:
                 for label, plan in plans:
                     figures[label, workers] = m = best(plan, folder, pool, args.repeat, f"w{workers}")
                     report(label, m)
+                figures["changed", workers] = m = best(changed, folder, pool, args.repeat, f"c{workers}",
+                                                       lambda i, w=workers: edit(files, f"pool of {w}, sweep {i}"))
+                report("bundled, its files changed each time", m)
         print("process pool of 2, fresh (start-up included: the fork server's imports, kernels and units are not "
               "counted, the workers' first chunk is)")
         with TimedPool(2) as pool:
@@ -186,6 +227,10 @@ def main() -> None:
         rates = {w: figures[label, w]["cases"] / figures[label, w]["cpu_s"] for w in (1, 2)}
         print(f"{label}: {rates[1]:.1f} runs/CPU-s with 1 worker, {rates[2]:.1f} with 2 "
               f"(wall {figures[label, 1]['wall_s']:.2f} s -> {figures[label, 2]['wall_s']:.2f} s)")
+    changed2 = figures["changed", 2]
+    print(f"bundled nec-mass with its study's files changed before each sweep (nothing kept by content is used "
+          f"again), pool of 2: {changed2['cases'] / changed2['cpu_s']:.1f} runs/CPU-s (parent "
+          f"{1000 * changed2['parent_s']:.0f} ms, workers {1000 * changed2['worker_s']:.0f} ms)")
     for label, _ in plans:
         rate = figures[label, 2]["cases"] / figures[label, 2]["cpu_s"]
         print(f"target {TARGET_RUNS_PER_CPU_S:.0f} runs per CPU-second ({label}, pool of 2, warm): {rate:.1f} "
