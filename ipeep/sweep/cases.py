@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import inspect
 import json
+import pickle
 import threading
 import time
 import weakref
@@ -28,7 +29,8 @@ from pydantic import BaseModel
 
 from ipeep.economics.study import TripFigures, trainset_cost, trip_from_run
 from ipeep.errors import InputError, Problem
-from ipeep.io.loader import dump, load, parse, resolve_reference
+from ipeep.io.kept import load_kept
+from ipeep.io.loader import dump, parse, resolve_reference
 from ipeep.io.study import load_study
 from ipeep.model import Corridor, Economics, Trainset
 from ipeep.sweep.plan import FILE_AXES, Case, RunOptions, SweepPlan
@@ -156,15 +158,103 @@ class SweepContext:
     case_function: CaseFunction = simulate_case
     study_trainsets: dict[str, Trainset] = field(default_factory=dict)
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickled with each base model as the bytes it was pickled to once (:class:`Packed`): a sweep of an
+        unchanged base (the same model objects, :func:`ipeep.io.kept.load_kept`) is not pickled again, and a
+        worker that unpickled the same bytes before gets back the same models, with what it worked out from them
+        (a route's grids, curve speeds). Every unpickling makes a new context, so a sweep's case cache
+        (:func:`chunk_cache`) starts empty."""
+        trainsets = {name: Packed.of(t) for name, t in self.study_trainsets.items()}
+        return (_unpacked_context, (self.file, self.folder, Packed.of(self.trainset), Packed.of(self.corridor),
+                                    Packed.of(self.economics), self.options, self.outputs, self.case_function,
+                                    trainsets))
+
     def fingerprint(self) -> str:
-        """A hash of everything a finished case's record depends on besides its overrides."""
+        """A hash of everything a finished case's record depends on besides its overrides.
+
+        It hashes the canonical JSON (sorted keys, compact) of ``{"trainset": dump(trainset), "corridor": ...,
+        "economics": ..., "options": ..., "outputs": [...], "study_trainsets": {name: dump(...)},
+        "case_function": "module.name"}``, put together from each model's own canonical JSON
+        (:func:`canonical_json`, made once per model object while kept).
+        """
         fn = self.case_function
-        parts = {"trainset": dump(self.trainset), "corridor": dump(self.corridor),
-                 "economics": dump(self.economics), "options": dump(self.options), "outputs": list(self.outputs),
-                 "study_trainsets": {k: dump(v) for k, v in sorted(self.study_trainsets.items())},
-                 "case_function": f"{fn.__module__}.{fn.__qualname__}"}
-        text = json.dumps(parts, sort_keys=True, separators=(",", ":"))
-        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+        trainsets = _json_object({k: canonical_json(v) for k, v in sorted(self.study_trainsets.items())})
+        parts = {"trainset": canonical_json(self.trainset), "corridor": canonical_json(self.corridor),
+                 "economics": canonical_json(self.economics), "options": _canonical(dump(self.options)),
+                 "outputs": _canonical(list(self.outputs)), "study_trainsets": trainsets,
+                 "case_function": _canonical(f"{fn.__module__}.{fn.__qualname__}")}
+        return hashlib.sha256(_json_object(parts).encode("utf-8")).hexdigest()[:16]
+
+
+def _canonical(value: Any) -> str:
+    return json.dumps(value, sort_keys=True, separators=(",", ":"))
+
+
+def _json_object(members: Mapping[str, str]) -> str:
+    """The canonical JSON of a mapping whose values are given as their canonical JSON texts: the same text as
+    ``_canonical`` of the mapping of the values."""
+    return "{" + ",".join(f"{_canonical(k)}:{members[k]}" for k in sorted(members)) + "}"
+
+
+MODELS_KEPT = 16
+"""Models whose canonical JSON (:func:`canonical_json`) or pickled bytes (:meth:`Packed.of`) are kept, and models
+kept by the hash of those bytes (:meth:`Packed.model`): each the most recently used."""
+_json_kept: OrderedDict[Any, Any] = OrderedDict()
+_packed: OrderedDict[Any, Any] = OrderedDict()
+_unpacked: OrderedDict[Any, Any] = OrderedDict()
+_memo_lock = threading.Lock()
+
+
+def _memo(held: OrderedDict[Any, Any], key: Any, make: Callable[[], Any], valid: Callable[[Any], bool]) -> Any:
+    """``held[key]`` if ``valid`` of it, else ``make()``, kept there; the :data:`MODELS_KEPT` most recent kept."""
+    with _memo_lock:
+        found = held.get(key)
+        if found is not None and valid(found):
+            held.move_to_end(key)
+            return found
+    found = make()
+    with _memo_lock:
+        held[key] = found
+        held.move_to_end(key)
+        while len(held) > MODELS_KEPT:
+            held.popitem(last=False)
+    return found
+
+
+def canonical_json(model: BaseModel) -> str:
+    """The canonical JSON (sorted keys, compact) of :func:`ipeep.io.loader.dump` of a model, made once per model
+    object while kept: the models are frozen, and an unchanged input file gives back the same object
+    (:func:`ipeep.io.kept.load_kept`), so sweeps of the same base do not dump it again."""
+    return _memo(_json_kept, id(model), lambda: (model, _canonical(dump(model))), lambda held: held[0] is model)[1]
+
+
+@dataclass(frozen=True)
+class Packed:
+    """A validated model pickled once, with the SHA-256 of its bytes (how a :class:`SweepContext` travels)."""
+
+    digest: str
+    data: bytes
+
+    @classmethod
+    def of(cls, model: BaseModel) -> Packed:
+        """The model's bytes, pickled once per model object while kept (the models are frozen)."""
+        def make() -> tuple[BaseModel, Packed]:
+            data = pickle.dumps(model, protocol=pickle.HIGHEST_PROTOCOL)
+            return model, cls(hashlib.sha256(data).hexdigest(), data)
+
+        return _memo(_packed, id(model), make, lambda held: held[0] is model)[1]
+
+    def model(self) -> BaseModel:
+        """The model of these bytes: the one unpickled from the same bytes before while kept, else unpickled."""
+        return _memo(_unpacked, self.digest, lambda: pickle.loads(self.data), lambda held: True)
+
+
+def _unpacked_context(file: str, folder: Path, trainset: Packed, corridor: Packed, economics: Packed,
+                      options: RunOptions, outputs: tuple[str, ...], case_function: CaseFunction,
+                      study_trainsets: dict[str, Packed]) -> SweepContext:
+    """A :class:`SweepContext` from what its ``__reduce__`` gave."""
+    return SweepContext(file, folder, trainset.model(), corridor.model(), economics.model(), options, outputs,
+                        case_function, {name: t.model() for name, t in study_trainsets.items()})
 
 
 def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction | None = None) -> SweepContext:
@@ -203,9 +293,9 @@ def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction
         study_trainsets = {t.name: t for t in study.trainsets}
         defaults = {"use_curve_speeds": study.study.use_curve_speeds, "load_factor": study.study.load_factor}
     else:
-        trainset = _loaded(lambda: load(resolve_reference(folder, base.trainset, "trainsets"), Trainset),
+        trainset = _loaded(lambda: load_kept(resolve_reference(folder, base.trainset, "trainsets"), Trainset),
                            "base.trainset", file)
-        corridor = _loaded(lambda: load(resolve_reference(folder, base.corridor, "corridors"), Corridor),
+        corridor = _loaded(lambda: load_kept(resolve_reference(folder, base.corridor, "corridors"), Corridor),
                            "base.corridor", file)
         economics, study_trainsets = Economics(), {}
         defaults = {"use_curve_speeds": True, "load_factor": None}
@@ -377,8 +467,9 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
                 doc = cache.shallow(base)
                 for rest, value in by_root[root].items():
                     _set_path(doc, rest, value, f"{root}.{rest}", context.file, cache)
-                try:
-                    base = parse(doc, model, file=context.file)
+                try:  # the base documents are dumps of validated models: only an override may be uncertain
+                    base = parse(doc, model, file=context.file,
+                                 nominal=any(isinstance(v, dict | list) for v in by_root[root].values()))
                 except InputError as exc:
                     raise InputError([Problem(p.message, f"{root}.{p.field}" if p.field else root, p.file)
                                       for p in exc.problems]) from None
@@ -404,7 +495,7 @@ def _chosen(context: SweepContext, root: str, choice: Any, cache: CaseCache) -> 
                 if root == "trainset" and context.study_trainsets else ""
             raise InputError(f"{choice!r} is not a file ({target}){known}", field=root, file=context.file)
         try:
-            found = cache.keep_model(key, load(target, _MODELS[root]))
+            found = cache.keep_model(key, load_kept(target, _MODELS[root]))
         except InputError as exc:
             raise exc.in_file(str(target)) from None
     return found

@@ -31,9 +31,13 @@ ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
 
 IN_FLIGHT_PER_WORKER = 2
 CHUNKS_PER_WORKER = 8
-"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`): enough
-that the last chunks leave little tail, and a small plan runs in chunks of one case, spread over every worker."""
+"""Chunks a plan is cut into per worker (fewer when that would make chunks longer than :data:`MAX_CHUNK`, or
+shorter than :data:`MIN_CHUNK`): enough that the last chunks leave little tail."""
 MAX_CHUNK = 64
+MIN_CHUNK = 2
+"""Cases per chunk at least, once a plan has that many for every worker twice over: a chunk's round trip costs
+the parent about 0.5 ms of CPU on this machine (submitting, the pool's threads, its result, a journal append),
+a sixth of a case; a smaller plan runs in chunks of one case, spread over every worker."""
 PRELOAD = ("ipeep.sweep.preload",)
 """Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
 
@@ -46,9 +50,12 @@ def chunked(items: Sequence[T], size: int) -> list[list[T]]:
 
 
 def default_chunk_size(cases: int, workers: int) -> int:
-    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each (small per-chunk
-    overhead: the context goes to each worker once per sweep; fair balance)."""
-    return max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * max(1, workers)))))
+    """About :data:`CHUNKS_PER_WORKER` chunks per worker, at most :data:`MAX_CHUNK` cases each, and at least
+    :data:`MIN_CHUNK` when every worker still gets two chunks of that size (small per-chunk overhead: the
+    context goes to each worker once per sweep; fair balance)."""
+    workers = max(1, workers)
+    size = max(1, min(MAX_CHUNK, math.ceil(cases / (CHUNKS_PER_WORKER * workers))))
+    return max(size, MIN_CHUNK) if cases >= 2 * MIN_CHUNK * workers else size
 
 
 @dataclass(frozen=True)

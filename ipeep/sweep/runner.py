@@ -41,11 +41,15 @@ class SweepResult:
                 "axes": list(self.axes), "outputs": list(self.outputs)}
 
 
-def check_axes(context: SweepContext, plan: SweepPlan) -> None:
-    """Refuse axis paths that name no field (a typo would otherwise fail every case alike)."""
+def check_axes(context: SweepContext, plan: SweepPlan, baseline: dict[str, Any] | None = None) -> None:
+    """Refuse axis paths that name no field (a typo would otherwise fail every case alike).
+
+    An axis whose path leads to a value in the base documents (``baseline``, from :func:`base_values`) names a
+    field; the others are tried on the base with their first value.
+    """
     problems = []
     for i, axis in enumerate(plan.axes):
-        if axis.path in FILE_AXES:
+        if axis.path in FILE_AXES or (baseline is not None and baseline.get(axis.path) is not None):
             continue
         values = axis.values if axis.values is not None else [None]
         try:
@@ -59,7 +63,8 @@ def check_axes(context: SweepContext, plan: SweepPlan) -> None:
 
 def base_values(context: SweepContext, plan: SweepPlan) -> dict[str, Any]:
     """The baseline's value of every axis (SI numbers for quantities, text otherwise, None if unset)."""
-    docs = {root: dump(getattr(context, root)) for root in ("trainset", "corridor", "economics", "options")}
+    roots = {axis.path.split(".", 1)[0] for axis in plan.axes if axis.path not in FILE_AXES}
+    docs = {root: dump(getattr(context, root)) for root in sorted(roots)}
     out: dict[str, Any] = {}
     for axis in plan.axes:
         if axis.path in FILE_AXES:
@@ -83,20 +88,10 @@ def results_table(plan: SweepPlan, cases: list[Case], records: dict[str, dict[st
     """Columns and rows of the results: id, baseline flag, axis values (SI), outputs, error; in case order."""
     axes = [a.path for a in plan.axes]
     columns = ("case_id", "baseline", *axes, *plan.outputs, "error")
-    parsed: dict[tuple[str, str], Any] = {}
-
-    def axis_value(path: str, value: Any) -> Any:
-        """:func:`si_value`, each distinct quantity text of an axis parsed once."""
-        if not isinstance(value, str):
-            return si_value(path, value)
-        if (path, value) not in parsed:
-            parsed[path, value] = si_value(path, value)
-        return parsed[path, value]
-
     rows = []
     for case in cases:
         rec = records[case.id]
-        values = [axis_value(p, case.overrides[p]) if p in case.overrides else baseline[p] for p in axes]
+        values = [si_value(p, case.overrides[p]) if p in case.overrides else baseline[p] for p in axes]
         outs = rec.get("outputs") or {}
         rows.append((case.id, case.baseline, *values, *(outs.get(p) for p in plan.outputs), rec.get("error")))
     return columns, tuple(rows)
@@ -181,7 +176,8 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
     plan = load_plan(plan_file)
     context = build_context(plan, plan_file, case_function)
     cases = expand(plan, file=str(plan_file))
-    check_axes(context, plan)
+    baseline = base_values(context, plan)
+    check_axes(context, plan, baseline)
     with Journal(journal_path(output), context.fingerprint(), restart=restart) as journal:
         done = {k: r for k, r in journal.records.items() if not (retry_failed and r.get("error"))}
         todo = [c for c in cases if c.id not in done]
@@ -215,7 +211,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
         finally:
             if own:
                 executor.close()
-        columns, rows = results_table(plan, cases, journal.records, base_values(context, plan))
+        columns, rows = results_table(plan, cases, journal.records, baseline)
     write_table(output, columns, rows)
     failed = sum(1 for r in rows if r[-1] is not None)
     return SweepResult(output, journal_path(output), executor.description, len(cases), len(cases) - skipped,
