@@ -253,6 +253,8 @@ def stop_grid(plain: Grid, refined: Grid, stops: Sequence[float], step_s: float,
     extra = _stop_nodes(*plain, np.asarray(stops, dtype=float), step_s, acceleration_m_per_s2,
                         deceleration_m_per_s2)
     nodes, caps = refined
+    if extra.size:  # apart from the grid they join (the refined one: its refinements may meet them)
+        extra = _apart(extra, nodes)
     if extra.size == 0:
         return nodes, caps
     merged = np.union1d(nodes, extra)
@@ -305,11 +307,15 @@ def _stop_nodes(nodes: np.ndarray, caps: np.ndarray, stops: np.ndarray, step_s: 
         extra.append(np.concatenate((lo + x, [lo + 0.5 * gap], hi - x)))
     if not extra:
         return np.empty(0)
-    out = np.concatenate(extra)
-    # a node that (nearly) coincides with one of the uniform grid adds nothing but a vanishing step
-    i = np.clip(np.searchsorted(nodes, out), 1, len(nodes) - 1)
-    near = np.minimum(np.abs(out - nodes[i]), np.abs(out - nodes[i - 1]))
-    return out[near > 1e-6 * np.maximum(np.abs(out), 1.0)]
+    return np.concatenate(extra)
+
+
+def _apart(extra: np.ndarray, nodes: np.ndarray) -> np.ndarray:
+    """The nodes of ``extra`` that do not (nearly) coincide with one of ``nodes``: such a node adds nothing but a
+    vanishing step, over which the ledger's effort (work over length) is rounding noise."""
+    i = np.clip(np.searchsorted(nodes, extra), 1, len(nodes) - 1)
+    near = np.minimum(np.abs(extra - nodes[i]), np.abs(extra - nodes[i - 1]))
+    return extra[near > 1e-6 * np.maximum(np.abs(extra), 1.0)]
 
 
 def _caps(mids: np.ndarray, restrictions: Sequence[SpeedRestriction], length_m: float) -> np.ndarray:

@@ -85,18 +85,20 @@ def outcome(train, route, step_s):
     return run.summary["run_time_s"]
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: refused at a 2 s step (a step of the 0.5 m hop needs 302 kN "
-                                       "of the 202 kN the train has), runs at 0.1 s")
-def test_a_half_metre_hop_on_a_descent_runs_or_is_refused_at_every_step():
-    """A world the search below found: stops 0.5 m apart on a 3.125 % descent. The search runs a fixed set of
-    worlds (``derandomize``), so that the suite does not fail at random on this one; it stays here, failing
-    strictly, until the performance calculator treats it alike at every step."""
+@pytest.mark.parametrize("step_s", [0.5, 2.0, 10.0, 30.0])
+def test_a_half_metre_hop_on_a_descent_runs_alike_at_every_step(step_s):
+    """A world the search below found: stops 0.5 m apart on a 3.125 % descent. It used to be refused from a 2 s
+    step ("needs 302 kN, has 202 kN"): the nodes added near the stops met the refined grid's to within 1e-17 m,
+    and the ledger's effort over such a step (work over its length) is rounding noise. It runs at every step."""
     route = make(corridor_doc(92.5, stations=stations_at(0.0, 0.5, 92.5),
                               grades=[{"start": "0.0 m", "end": "92.5 m", "grade": -0.03125}], max_speed="5.0 m/s"))
     train = make(trainset_doc(braking={"service_deceleration": "0.5 m/s**2"}))
     fine = outcome(train, route, 0.1)
     assert fine == pytest.approx(32.667, rel=1e-3)
-    assert outcome(train, route, 2.0) == pytest.approx(fine, rel=0.05)
+    run = simulate(train, route, step_s=step_s)
+    assert run.summary["run_time_s"] == pytest.approx(fine, rel=2e-3)
+    steps = np.diff(run.trajectory.position_m)
+    assert steps.min() > 1e-9  # no vanishing step left in the trajectory
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
