@@ -77,6 +77,17 @@ def test_console_script_exit_status(tmp_path):
     assert "Traceback" not in proc.stderr
 
 
+def test_the_command_process_tunes_its_garbage_collector():
+    """``ipeep`` collects less often than Python's default and skips the collection at exit (gc.freeze)."""
+    from ipeep.cli import GC_THRESHOLDS
+
+    code = ("import atexit, gc, sys; atexit.register(lambda: print(gc.get_threshold(), gc.get_freeze_count() > 0)); "
+            "sys.argv = ['ipeep', '--version']; from ipeep.cli import main; main()")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[-1] == f"{GC_THRESHOLDS} True"
+
+
 def test_input_path_accepts_files_and_bundled_names(tmp_path):
     from ipeep import InputError
     from ipeep.cliutil import input_path

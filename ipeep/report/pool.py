@@ -12,6 +12,7 @@ so nothing waits for ever.
 
 from __future__ import annotations
 
+import gc
 import itertools
 import multiprocessing
 import pickle
@@ -59,12 +60,16 @@ def _serve(module: str, jobs: Any, results: Any) -> None:
 
 def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> None:
     """The pool's first process: import ``module`` once and call its ``warm_up()`` if it has one, start the
-    workers from here (sharing the import and what the warm-up loaded), and report a worker that ends abnormally
-    (the main process then fails the figures it waits for)."""
+    workers from here (sharing the import and what the warm-up loaded, frozen out of the garbage collector's
+    sight: :func:`gc.freeze`), and report a worker that ends abnormally (the main process then fails the figures
+    it waits for)."""
     try:
         warm_up = getattr(import_module(module), "warm_up", None)
         if warm_up is not None:
             warm_up()
+        # what is loaded now lives as long as the workers: their collections need not traverse it (and do
+        # not touch the pages they share with this process)
+        gc.freeze()
     except Exception as exc:
         results.put((None, _picklable(exc), None))
         return
