@@ -20,7 +20,7 @@ import time
 import weakref
 from collections import OrderedDict
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -302,6 +302,14 @@ def build_context(plan: SweepPlan, file: str | Path, case_function: CaseFunction
     resolved = options.model_copy(update={k: v for k, v in defaults.items() if getattr(options, k) is None})
     return SweepContext(str(file), folder, trainset, corridor, economics, resolved, tuple(plan.outputs),
                         case_function or simulate_case, study_trainsets)
+
+
+def case_context(context: SweepContext, plan: SweepPlan) -> SweepContext:
+    """The context the plan's cases need (what goes to the workers): without the study's trainsets unless an axis
+    chooses the trainset (they enter the journal's fingerprint, and no case otherwise reads them)."""
+    if not context.study_trainsets or any(axis.path == "trainset" for axis in plan.axes):
+        return context
+    return replace(context, study_trainsets={})
 
 
 def _loaded(fn: Callable[[], Any], field_name: str, file: Path) -> Any:

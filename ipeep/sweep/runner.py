@@ -10,7 +10,7 @@ from typing import Any
 
 from ipeep.errors import InputError, Problem
 from ipeep.io.loader import dump
-from ipeep.sweep.cases import CaseFunction, SweepContext, build_context, case_inputs, run_chunk
+from ipeep.sweep.cases import CaseFunction, SweepContext, build_context, case_context, case_inputs, run_chunk
 from ipeep.sweep.executors import Executor, InProcessExecutor, PoolExecutor, chunked, default_chunk_size
 from ipeep.sweep.plan import FILE_AXES, Case, SweepPlan, expand, load_plan, si_value
 from ipeep.sweep.store import Journal, check_output, journal_path, write_table
@@ -197,7 +197,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
             early: list[list[dict[str, Any]]] = []
             with _progress(len(cases), f"sweep {plan.name}", progress and interactive()) as advance:
                 advance(skipped)
-                for records in executor.map_unordered(run_chunk, context, chunks):
+                for records in executor.map_unordered(run_chunk, case_context(context, plan), chunks):
                     if base is not None and records[0]["id"] != base.id:
                         early.append(records)
                         continue
