@@ -16,7 +16,7 @@ from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
 from tests.conftest import CORRIDOR
-from tests.sweep.fakes import late_baseline_run, pid_run, stamped_run, worker_state
+from tests.sweep.fakes import fake_run, late_baseline_run, pid_run, stamped_run, worker_state
 
 
 def echo(context: object, chunk: list) -> list:
@@ -177,3 +177,22 @@ def test_the_other_chunks_run_beside_the_baseline_and_are_journaled_after_it(wri
     assert baseline_end < result.rows[0][started] + 10.0
     records = [json.loads(line) for line in result.journal.read_text().splitlines()[1:]]
     assert [r["id"] for r in records][0] == result.rows[0][0]
+
+
+def test_workers_get_the_study_trainsets_only_when_an_axis_chooses_the_trainset(tmp_path):
+    from ipeep.sweep.cases import case_context
+
+    mass = plan_file(tmp_path, [{"path": "trainset.tilt_permitted_unbalance", "values": ["3 in"]}],
+                     ["summary.run_time_s"])
+    context = build_context(load_plan(mass), mass)
+    shipped = case_context(context, load_plan(mass))
+    assert set(context.study_trainsets) == {"Metroliner (upgraded, 6 cars)", "TGV-PSE", "APT-P", "ET 403"}
+    assert shipped.study_trainsets == {} and shipped.trainset is context.trainset
+    assert len(pickle.dumps(shipped)) < len(pickle.dumps(context)) / 2
+    choice = plan_file(tmp_path, [{"path": "trainset", "values": ["APT-P"]}], ["summary.run_time_s"])
+    context = build_context(load_plan(choice), choice)
+    assert case_context(context, load_plan(choice)) is context
+    with PoolExecutor(1) as pool:
+        result = run_sweep(choice, tmp_path / "apt.csv", executor=pool, case_function=fake_run)
+    assert result.failed == 0 and result.rows[1][2] == "APT-P"
+    assert result.rows[1][3] == fake_run(case_inputs(context, {"trainset": "APT-P"}))["summary"]["run_time_s"]
