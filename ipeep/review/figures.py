@@ -10,13 +10,13 @@ extents of its labels and legend (:func:`fit_around_axes`), and drawn once.
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ipeep.io.output import png_bytes
 from ipeep.ride.comfort import RideResult
 from ipeep.ride.plots import bands_figure
 from ipeep.tpc.plots import plot_energy, plot_speed
@@ -29,17 +29,29 @@ PAD_IN = 0.1
 
 
 def png(fig: Figure) -> bytes:
-    """The figure as PNG bytes from the Agg canvas, at its own size and margins.
+    """The figure as PNG bytes at :data:`DPI`, at its own size and margins (:func:`ipeep.io.output.png_bytes`).
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
         The figure.
     """
-    FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI)
-    return buf.getvalue()
+    return png_bytes(fig, DPI)
+
+
+def warm_up() -> None:
+    """Draw one small figure with text of each kind the report's figures use (tick labels, axis labels, title,
+    legend) and encode it, discarding it: :class:`ipeep.report.pool.FigurePool` calls this once in its first
+    process, so that its workers inherit the fonts, font lookups and PNG writer a first drawing loads instead
+    of each loading them again (about 0.1 s of CPU per worker)."""
+    fig = Figure(figsize=(2, 1), dpi=DPI)
+    ax = fig.subplots()
+    ax.plot([1, 2], [1, 2], "o-", label="a")
+    ax.set_title("a")
+    ax.set_xlabel("a")
+    ax.legend(fontsize=8)
+    fig.suptitle("a")
+    png(fig)
 
 
 def fit_around_axes(fig: Figure, ax: Axes) -> None:
