@@ -194,10 +194,9 @@ def main() -> None:
     The garbage collector runs less often than Python's default (after 50,000 net allocations of container
     objects instead of 700, as other command-line tools tune it): a review spent 0.1 s of its main process in 196
     collections, 0.02 s in one at this threshold, and its figure processes (which inherit it) gain alike. The
-    process ends without the
-    interpreter's last collection (:func:`gc.freeze` at exit): the review leaves a few hundred thousand objects,
-    whose collection took 0.15-0.25 s after the report was written. Every file ipeep writes is closed before, so
-    nothing waits on that collection."""
+    process ends without the interpreter's last collection (:func:`gc.freeze` at exit): the review leaves a few
+    hundred thousand objects, whose collection took 0.15-0.25 s after the report was written. Every file ipeep
+    writes is closed before, so nothing waits on that collection."""
     gc.set_threshold(*GC_THRESHOLDS)
     atexit.register(gc.freeze)
     words = [arg for arg in sys.argv[1:] if not arg.startswith("-")]
