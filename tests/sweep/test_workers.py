@@ -196,3 +196,34 @@ def test_workers_get_the_study_trainsets_only_when_an_axis_chooses_the_trainset(
         result = run_sweep(choice, tmp_path / "apt.csv", executor=pool, case_function=fake_run)
     assert result.failed == 0 and result.rows[1][2] == "APT-P"
     assert result.rows[1][3] == fake_run(case_inputs(context, {"trainset": "APT-P"}))["summary"]["run_time_s"]
+
+
+def test_the_fingerprint_is_the_hash_of_the_whole_base_as_before(tmp_path):
+    """Put together from each model's kept JSON, the fingerprint is still the hash of the canonical JSON of every
+    part (so journals written before keep their fingerprint), and it follows a changed file."""
+    import hashlib
+    import json
+
+    from ipeep.io.loader import dump
+
+    for folder in ("studies", "corridors", "trainsets"):
+        shutil.copytree(bundled("studies/nec.yaml").parents[1] / folder, tmp_path / folder)
+    plan = plan_file(tmp_path, [{"path": "trainset.tilt_permitted_unbalance", "values": ["3 in"]}],
+                     ["summary.run_time_s", "cost.life_cycle_cost.npv_usd"])
+    plan.write_text(plan.read_text().replace(str(bundled("studies/nec.yaml")), "studies/nec.yaml"))
+
+    def whole(context) -> str:
+        fn = context.case_function
+        parts = {"trainset": dump(context.trainset), "corridor": dump(context.corridor),
+                 "economics": dump(context.economics), "options": dump(context.options),
+                 "outputs": list(context.outputs), "case_function": f"{fn.__module__}.{fn.__qualname__}",
+                 "study_trainsets": {k: dump(v) for k, v in sorted(context.study_trainsets.items())}}
+        text = json.dumps(parts, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+    context = build_context(load_plan(plan), plan)
+    assert context.fingerprint() == whole(context) == build_context(load_plan(plan), plan).fingerprint()
+    et403 = tmp_path / "trainsets" / "et403.yaml"
+    et403.write_text(et403.read_text().replace("name: ET 403", "name: ET 404"))
+    changed = build_context(load_plan(plan), plan)
+    assert changed.fingerprint() == whole(changed) != context.fingerprint()
