@@ -19,7 +19,6 @@ import pickle
 import queue
 import signal
 import threading
-from collections.abc import Sequence
 from concurrent.futures import Future
 from importlib import import_module
 from multiprocessing.connection import wait
@@ -109,9 +108,6 @@ class FigurePool:
         ``warm_up()``, if it has one, is called once before the workers start (to load what a first drawing loads).
     workers : int
         Number of worker processes.
-    shared : sequence of str
-        Modules that this process needs too and the drawing module imports (those of the figures' data):
-        imported here first, so that a forked pool has them already instead of importing them a second time.
 
     Examples
     --------
@@ -120,9 +116,7 @@ class FigurePool:
     ...     write_report(doc, "out")
     """
 
-    def __init__(self, module: str, workers: int = WORKERS, shared: Sequence[str] = ()) -> None:
-        for name in shared:
-            import_module(name)
+    def __init__(self, module: str, workers: int = WORKERS) -> None:
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("fork" if "fork" in methods else None)
         self.module = module

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ipeep.tpc.profile import limit_profile
+from ipeep.restrictions import limit_profile
 from ipeep.units import MILE_M, MPH_M_PER_S
 
 MAX_POINTS = 6000

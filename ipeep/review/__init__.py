@@ -5,10 +5,6 @@ from ipeep._lazy import lazy_exports
 FIGURES_MODULE = "ipeep.review.figures"
 """The module whose functions draw the report's figures (imported by a pool's workers, or on first use); named
 here, where importing it loads nothing, so that ``ipeep review`` can start its figure pool before any model."""
-FIGURE_DATA_MODULES = ("ipeep.io.study", "ipeep.ride.comfort", "ipeep.tpc.run")
-"""The modules of what the figures draw (runs, ride results) and of the study they come from, which the review
-imports anyway: imported before the figure pool forks (:class:`ipeep.report.pool.FigurePool`, ``shared``), so
-that its processes import only matplotlib and the drawing code."""
 
 __getattr__, __dir__, __all__ = lazy_exports(__name__, {
     "record": ("Review", "TrainReview"),

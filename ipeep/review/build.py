@@ -12,6 +12,7 @@ from concurrent.futures import Future
 from dataclasses import dataclass
 from enum import Enum
 from importlib import import_module
+from types import SimpleNamespace
 from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel
@@ -159,7 +160,8 @@ def summary_matrix(review: Review, units: str) -> tuple[MatrixRow, ...]:
 @dataclass(frozen=True)
 class FigureJob:
     """One figure of the report: the section it belongs to, its name and caption, and the function of
-    :mod:`ipeep.review.figures` that draws it with that function's arguments (plain data, runs, ride results)."""
+    :mod:`ipeep.review.figures` that draws it with that function's arguments (plain data only:
+    :func:`plotted_run`, :func:`plotted_ride`), made from the results in ``source``."""
 
     section: str
     name: str
@@ -167,6 +169,39 @@ class FigureJob:
     draw: str
     args: tuple[Any, ...]
     chart: dict[str, Any] | None = None
+    source: tuple[Any, ...] = ()
+
+
+def plotted_run(run: Any) -> SimpleNamespace:
+    """What the run figures read of a run (:mod:`ipeep.tpc.plots`), as plain data: its trajectory's positions
+    and speeds, speed restrictions, stations, summary and energy ledger. A figure process unpickles it without
+    importing the models (issue 17: it imports matplotlib alone, so the review starts it first).
+
+    Parameters
+    ----------
+    run : ipeep.tpc.run.Run
+        The run.
+    """
+    t = run.trajectory
+    return SimpleNamespace(trajectory=SimpleNamespace(position_m=t.position_m, speed_m_per_s=t.speed_m_per_s),
+                           restrictions=list(run.restrictions), stations=run.stations, summary=run.summary,
+                           energy=run.energy)
+
+
+def plotted_ride(result: Any) -> SimpleNamespace:
+    """What the ride band figure reads of a ride result (:func:`ipeep.ride.plots.bands_figure`), as plain data:
+    the vehicle, speed and track, the band centres and each position's band rms accelerations.
+
+    Parameters
+    ----------
+    result : ipeep.ride.comfort.RideResult
+        The ride result.
+    """
+    positions = {key: SimpleNamespace(name=pos.name, band_rms_vertical_g=pos.band_rms_vertical_g,
+                                      band_rms_lateral_g=pos.band_rms_lateral_g)
+                 for key, pos in result.positions.items()}
+    return SimpleNamespace(vehicle=result.vehicle, speed_m_per_s=result.speed_m_per_s, track=result.track,
+                           bands=SimpleNamespace(centre_hz=result.bands.centre_hz), positions=positions)
 
 
 def _displayed(value: float, quantity: str, units: str, digits: int | None = None) -> float:
@@ -195,13 +230,15 @@ def figure_jobs(review: Review, units: str) -> list[FigureJob]:
     trains = [t for t in review.trains if "run" in t.objects]
     if trains:
         runs = [t.objects["run"] for t in trains]
+        plotted = [plotted_run(run) for run in runs]
         labels = [t.name for t in trains]
         jobs += [FigureJob("performance", "speed_distance",
                            "Speed versus distance, with each train's speed limit and the stops", "speed_distance",
-                           (runs, labels, units), speed_chart(runs, labels, units)),
+                           (plotted, labels, units), speed_chart(runs, labels, units), tuple(runs)),
                  FigureJob("performance", "energy_breakdown",
                            "Energy of each run as a flow (ledger of figure A-3): what entered the train, where it "
-                           "went, and the regeneration returned to the supply", "energy_breakdown", (runs, labels))]
+                           "went, and the regeneration returned to the supply", "energy_breakdown", (plotted, labels),
+                           source=tuple(runs))]
     if review.loaded.corridor.curves and any("curve_speeds" in t.results for t in review.trains):
         tables = [(t.name, t.results["curve_speeds"]["curves"]) for t in review.trains if t.results.get("curve_speeds")]
         series = [(name, [_displayed(c["start_m"], "distance", units, 3) for c in curves],
@@ -250,7 +287,7 @@ def ride_figure_job(train: TrainReview, k: int) -> FigureJob:
     return FigureJob("ride", f"ride_{k}",
                      f"{train.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top speed "
                      "against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits (figure 2-3)",
-                     "ride_bands", (train.objects["ride_top"],))
+                     "ride_bands", (plotted_ride(train.objects["ride_top"]),), source=(train.objects["ride_top"],))
 
 
 class FigureStarter:
@@ -277,7 +314,7 @@ class FigureStarter:
         """The render already under way for ``job`` (the same figure of the same result), if any."""
         prior, future = self.started.get(job.name, (None, None))
         same = prior is not None and prior.caption == job.caption and prior.draw == job.draw and all(
-            a is b for a, b in zip(prior.args, job.args, strict=True))
+            a is b for a, b in zip(prior.source, job.source, strict=True))
         return future if same else None
 
 

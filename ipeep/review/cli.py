@@ -36,11 +36,12 @@ def review(
 ) -> None:
     """Review candidate trainsets against the corridor's baseline on every criterion of table 2-1."""
     from ipeep.report.pool import FigurePool
-    from ipeep.review import FIGURE_DATA_MODULES, FIGURES_MODULE
+    from ipeep.review import FIGURES_MODULE
 
-    # the figures' workers start as soon as what they share with this process is imported, and before the
-    # progress bar's thread: they import matplotlib while this process loads the study and runs the models
-    with FigurePool(FIGURES_MODULE, shared=FIGURE_DATA_MODULES) as pool:
+    # the figures' workers start first, before this process imports the models (they draw from plain copies of
+    # the results and never import them) and before the progress bar's thread: they import matplotlib while this
+    # process loads the study and runs the models
+    with FigurePool(FIGURES_MODULE) as pool:
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
         from ipeep.io.output import check_output_folder, write_bytes_atomic

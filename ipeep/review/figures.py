@@ -1,4 +1,6 @@
-"""The review report's figures, each drawn from plain data (lists, runs, ride results) straight to PNG bytes.
+"""The review report's figures, each drawn from plain data straight to PNG bytes: lists, and the plain copies of
+runs and ride results that :func:`ipeep.review.build.plotted_run` and :func:`~ipeep.review.build.plotted_ride`
+make, so that the figure processes import matplotlib and the drawing code only, never the models.
 
 Every function here is a picklable job for :class:`ipeep.report.pool.FigurePool`, which runs them in worker
 processes beside the models and the report's tables; :func:`ipeep.review.build.build_document` calls them in
@@ -11,16 +13,19 @@ extents of its labels and legend (:func:`fit_around_axes`), and drawn once.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ipeep.io.output import png_bytes
-from ipeep.ride.comfort import RideResult
 from ipeep.ride.plots import bands_figure
 from ipeep.tpc.plots import plot_energy, plot_speed
-from ipeep.tpc.run import Run
+
+if TYPE_CHECKING:
+    from ipeep.ride.comfort import RideResult
+    from ipeep.tpc.run import Run
 
 DPI = 110
 """Resolution of every figure of the report [dots per inch]."""
@@ -82,7 +87,7 @@ def speed_distance(runs: Sequence[Run], labels: Sequence[str], units: str) -> by
     Parameters
     ----------
     runs : sequence of Run
-        The trainsets' runs over the corridor.
+        The trainsets' runs over the corridor, or their plain copies (:func:`ipeep.review.build.plotted_run`).
     labels : sequence of str
         Their names.
     units : {"us", "si"}
@@ -100,7 +105,7 @@ def energy_breakdown(runs: Sequence[Run], labels: Sequence[str]) -> bytes:
     Parameters
     ----------
     runs : sequence of Run
-        The trainsets' runs.
+        The trainsets' runs, or their plain copies (:func:`ipeep.review.build.plotted_run`).
     labels : sequence of str
         Their names.
     """
@@ -184,6 +189,6 @@ def ride_bands(result: RideResult) -> bytes:
     Parameters
     ----------
     result : RideResult
-        The ride result of one vehicle at one speed.
+        The ride result of one vehicle at one speed, or its plain copy (:func:`ipeep.review.build.plotted_ride`).
     """
     return png(bands_figure(result))

@@ -15,13 +15,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
 from ipeep.io.output import png_bytes, write_bytes_atomic
-from ipeep.ride.comfort import RideResult
 from ipeep.ride.weighting import (
     WZ_REPORT_CONSTANT,
     iso1974_reduced_comfort_limit_g,
@@ -29,6 +29,9 @@ from ipeep.ride.weighting import (
     sperling_weighting,
 )
 from ipeep.units import convert
+
+if TYPE_CHECKING:
+    from ipeep.ride.comfort import RideResult
 
 DIRECTIONS = ("vertical", "lateral")
 BAND_TICKS_HZ = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 31.5, 63.0)
@@ -74,7 +77,10 @@ def wz_limit_g(frequency_hz: np.ndarray, direction: str, wz: float = 2.5) -> np.
 def bands_figure(result: RideResult, *, hours: float = 2.5, units: str = "us") -> Figure:
     """Third-octave rms spectra against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits
     (figure 2-3; Janeway's 1975 proposal of sec. 2.7 stands in for the JNR "Category 1" curve, see
-    :func:`ipeep.ride.comfort.janeway_ok`). Speed in the title in ``units`` (``'us'`` mph, ``'si'`` km/h)."""
+    :func:`ipeep.ride.comfort.janeway_ok`). Speed in the title in ``units`` (``'us'`` mph, ``'si'`` km/h).
+    ``result`` may be any object with a ride result's ``vehicle``, ``speed_m_per_s``, ``track``,
+    ``bands.centre_hz`` and ``positions`` (each with ``name`` and ``band_rms_{vertical,lateral}_g``): the
+    review draws from such plain copies (:func:`ipeep.review.build.plotted_ride`)."""
     fig = Figure(figsize=(11, 4.5))
     fig.subplots_adjust(left=0.075, right=0.99, bottom=0.12, top=0.86, wspace=0.06)
     axes = fig.subplots(1, 2, sharey=True)

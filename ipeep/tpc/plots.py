@@ -11,6 +11,10 @@ script::
     fig, ax = plt.subplots()
     plot_speed([run_a, run_b], ax=ax, labels=["A", "B"])
 
+The functions of runs read a run's attributes only (``trajectory``, ``restrictions``, ``stations``,
+``summary``, ``energy``), so any object that has them draws alike: the review's figure processes draw from
+plain copies of them (:func:`ipeep.review.build.plotted_run`) and never import the models.
+
 Titles of axes with no ticks on top stand at a fixed height (``y=1.0``, where matplotlib would place them),
 which spares matplotlib measuring the axis beneath each title at every draw.
 
@@ -25,18 +29,20 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ipeep.io.output import png_bytes, write_bytes_atomic
-from ipeep.model.corridor import Corridor
+from ipeep.restrictions import limit_profile
 from ipeep.tpc.flow import energy_flow
-from ipeep.tpc.profile import elevation_profile, limit_profile
-from ipeep.tpc.run import Run
 from ipeep.units import MILE_M, MPH_M_PER_S, radius_to_degree_of_curve
+
+if TYPE_CHECKING:
+    from ipeep.model.corridor import Corridor
+    from ipeep.tpc.run import Run
 
 _AXES = {"us": (MILE_M, "distance [mi]", MPH_M_PER_S, "speed [mph]", 4.4482216152605e3, "effort [klbf]",
                 MPH_M_PER_S, "[mph/s]", 0.3048, "elevation [ft]"),
@@ -54,7 +60,7 @@ FLOW_LABELS = {"gross_input": "drawn from the supply", "fuel_energy": "fuel burn
 
 
 def _runs(runs: Run | Sequence[Run]) -> list[Run]:
-    return [runs] if isinstance(runs, Run) else list(runs)
+    return [runs] if hasattr(runs, "trajectory") else list(runs)
 
 
 def _labels(runs: list[Run], labels: Sequence[str] | None) -> list[str]:
@@ -163,6 +169,8 @@ def plot_speed_profile(runs: Run | Sequence[Run], corridor: Corridor, path: str 
     matplotlib.figure.Figure
         With ``fig.axes`` = speed, elevation, curves.
     """
+    from ipeep.tpc.profile import elevation_profile  # the route's model: only where a corridor is drawn
+
     items = _runs(runs)
     dx, xl, *_, ev, el = _AXES[units]
     fig = fig if fig is not None else Figure(figsize=(12, 7))

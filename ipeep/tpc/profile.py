@@ -32,13 +32,7 @@ import numpy as np
 
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
-from ipeep.restrictions import SpeedRestriction
-from ipeep.units import MILE_M
-
-
-def milepost(position_m: float) -> str:
-    """A position for an error message: ``"mile 41.27 (66412 m)"``."""
-    return f"mile {position_m / MILE_M:.2f} ({position_m:.0f} m)"
+from ipeep.restrictions import SpeedRestriction, least_limits, milepost, sorted_unique
 
 
 def place(position_m: float, stations: Sequence[tuple[str, float]] = ()) -> str:
@@ -268,9 +262,9 @@ def _uniform(bounds: list[float], start_m: float, end_m: float, restrictions: Se
     """Nodes spaced ``step_s`` times the cap between the bounds (finer by the factors of ``refine``)."""
     for lo, hi, _ in refine:
         bounds = [*bounds, lo, hi]
-    b = _sorted_unique(np.clip(np.array(bounds, dtype=float), start_m, end_m))
+    b = sorted_unique(np.clip(np.array(bounds, dtype=float), start_m, end_m))
     mids = 0.5 * (b[1:] + b[:-1])
-    caps = _caps(mids, restrictions, length_m)
+    caps = least_limits(mids, restrictions, length_m)
     widths = np.diff(b)
     counts = np.maximum(1, np.ceil(widths / np.maximum(step_s * caps, 1.0))).astype(int)
     for lo, hi, factor in refine:
@@ -316,36 +310,6 @@ def _apart(extra: np.ndarray, nodes: np.ndarray) -> np.ndarray:
     i = np.clip(np.searchsorted(nodes, extra), 1, len(nodes) - 1)
     near = np.minimum(np.abs(extra - nodes[i]), np.abs(extra - nodes[i - 1]))
     return extra[near > 1e-6 * np.maximum(np.abs(extra), 1.0)]
-
-
-def _caps(mids: np.ndarray, restrictions: Sequence[SpeedRestriction], length_m: float) -> np.ndarray:
-    """The least restriction over each interval (by its midpoint ``mids``, increasing) [m/s]."""
-    limits = np.array([(r.start_m, r.end_m + length_m, r.speed_m_per_s) for r in restrictions]).reshape(-1, 3)
-    first = np.searchsorted(mids, limits[:, 0], side="right")
-    stop = np.searchsorted(mids, limits[:, 1], side="left")
-    caps = np.full(mids.shape, np.inf)
-    # fastest first, so that each interval ends with the least speed covering it (linear, not R x M)
-    for k in np.argsort(-limits[:, 2], kind="stable"):
-        caps[first[k]:stop[k]] = limits[k, 2]
-    if np.any(~np.isfinite(caps)):
-        where = mids[~np.isfinite(caps)][0]
-        raise InputError(f"no speed limit covers {milepost(where)}; give the corridor's max_speed")
-    return caps
-
-
-def _sorted_unique(values: np.ndarray) -> np.ndarray:
-    """The distinct values, ascending, as ``np.unique`` gives them, without the masked-array module numpy 2.4's
-    ``unique`` imports on first use (a tenth of a cold run)."""
-    return np.array(sorted(set(values.tolist())), dtype=float)
-
-
-def limit_profile(restrictions: Sequence[SpeedRestriction], start_m: float, end_m: float
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """The least restriction at each head position as a step line (for plots): positions [m], speeds [m/s]."""
-    b = _sorted_unique(np.clip([start_m, end_m, *[x for r in restrictions for x in (r.start_m, r.end_m)]],
-                               start_m, end_m))
-    caps = _caps(0.5 * (b[1:] + b[:-1]), restrictions, 0.0)
-    return np.repeat(b, 2)[1:-1], np.repeat(caps, 2)
 
 
 def check_restrictions(restrictions: Sequence[SpeedRestriction], stops: Sequence[tuple[str, float]],

@@ -73,12 +73,3 @@ def test_a_failing_warm_up_fails_every_figure(tmp_path, monkeypatch):
     with FigurePool("ipeep_test_cold") as pool:
         with pytest.raises(OSError, match="no fonts"):
             pool.render("anything").result(timeout=30)
-
-
-def test_shared_modules_are_imported_here_before_the_pool_starts():
-    sys.modules.pop("xml.dom.minidom", None)
-    with FigurePool("math", shared=("xml.dom.minidom",)) as pool:
-        assert "xml.dom.minidom" in sys.modules
-        assert pool.render("sqrt", 4.0).result(timeout=30) == 2.0
-    with pytest.raises(ModuleNotFoundError):
-        FigurePool("math", shared=("ipeep_no_such_module",))

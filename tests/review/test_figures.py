@@ -73,4 +73,42 @@ def test_each_trains_ride_figure_started_during_the_review_is_the_one_the_report
     jobs = {j.name: j for j in figure_jobs(review, "us")}
     assert all(started.get(jobs[name]) is early[name] for name in early)
     # a figure of another result is not taken for it
-    assert started.get(dataclasses.replace(jobs["ride_0"], args=(review.trains[1].objects["ride_top"],))) is None
+    assert started.get(dataclasses.replace(jobs["ride_0"], source=(review.trains[1].objects["ride_top"],))) is None
+
+
+UNPICKLE_AND_DRAW = """
+import pickle, sys
+import ipeep.review.figures as figures
+jobs = pickle.loads(sys.stdin.buffer.read())
+pngs = [getattr(figures, draw)(*args) for draw, args in jobs]
+models = sorted(m for m in sys.modules if m.startswith(("ipeep.model", "ipeep.tpc.run", "ipeep.ride.comfort",
+                                                        "ipeep.io.loader", "yaml")))
+print(len(pngs), all(p.startswith(b"\\x89PNG") for p in pngs), models)
+"""
+
+
+def test_a_figure_process_draws_every_job_without_importing_the_models():
+    """The jobs carry plain copies of the runs and ride results (plotted_run, plotted_ride): a process that
+    imports the drawing module unpickles and draws them all without loading a model (issue 17: so the review can
+    start it before anything else)."""
+    import pickle
+    import subprocess
+    import sys
+
+    from ipeep.review.build import figure_jobs
+    from tests.review.conftest import review_of
+
+    review = review_of("studies/nec.yaml")[1]
+    jobs = figure_jobs(review, "us")
+    assert {j.draw for j in jobs} >= {"speed_distance", "energy_breakdown", "ride_bands"}
+    proc = subprocess.run([sys.executable, "-c", UNPICKLE_AND_DRAW], capture_output=True, timeout=300,
+                          input=pickle.dumps([(j.draw, j.args) for j in jobs]))
+    assert proc.returncode == 0, proc.stderr.decode()
+    assert proc.stdout.decode().split() == [str(len(jobs)), "True", "[]"]
+    # and a plain copy draws the very figure its source draws
+    from ipeep.review import figures
+
+    for job in (j for j in jobs if j.name in ("speed_distance", "energy_breakdown", "ride_0")):
+        real = (list(job.source), *job.args[1:]) if job.draw != "ride_bands" else job.source
+        assert np.array_equal(_pixels(getattr(figures, job.draw)(*job.args)),
+                              _pixels(getattr(figures, job.draw)(*real))), job.name
