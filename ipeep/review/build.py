@@ -234,7 +234,7 @@ def figure_jobs(review: Review, units: str) -> list[FigureJob]:
         labels = [t.name for t in trains]
         jobs += [FigureJob("performance", "speed_distance",
                            "Speed versus distance, with each train's speed limit and the stops", "speed_distance",
-                           (plotted, labels, units), speed_chart(runs, labels, units), tuple(runs)),
+                           (plotted, labels, units), speed_chart(runs, labels, units), source=tuple(runs)),
                  FigureJob("performance", "energy_breakdown",
                            "Energy of each run as a flow (ledger of figure A-3): what entered the train, where it "
                            "went, and the regeneration returned to the supply", "energy_breakdown", (plotted, labels),

@@ -16,7 +16,6 @@ corridor, say), so that no figure is averaged across corridors.
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -26,7 +25,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-from ipeep.io.output import json_bytes, write_folder_atomic
+from ipeep.io.output import json_bytes, png_bytes, write_folder_atomic
 from ipeep.sweep.display import Shown, output_display
 
 MAX_LEVELS = 20
@@ -208,9 +207,7 @@ def axis_figure(axis: str, columns: Sequence[str], rows: Sequence[Sequence[Any]]
 def plot_axis(axis: str, columns: Sequence[str], rows: Sequence[Sequence[Any]], outputs: Sequence[str], *,
               units: str = "us", axis_shown: Shown | None = None) -> bytes:
     """PNG bytes of :func:`axis_figure` (same parameters)."""
-    buf = io.BytesIO()
-    axis_figure(axis, columns, rows, outputs, units=units, axis_shown=axis_shown).savefig(buf, format="png", dpi=110)
-    return buf.getvalue()
+    return png_bytes(axis_figure(axis, columns, rows, outputs, units=units, axis_shown=axis_shown), 110)
 
 
 def _md(value: Any, scale: float = 1.0) -> str:
