@@ -175,7 +175,8 @@ class FigureJob:
 def plotted_run(run: Any) -> SimpleNamespace:
     """What the run figures read of a run (:mod:`ipeep.tpc.plots`), as plain data: its trajectory's positions
     and speeds, speed restrictions, stations, summary and energy ledger. A figure process unpickles it without
-    importing the models (issue 17: it imports matplotlib alone, so the review starts it first).
+    importing the models (issue 17: it imports only matplotlib and the drawing code, so the review starts it
+    first).
 
     Parameters
     ----------
