@@ -2,7 +2,8 @@
 
 Each pair of a bundled study (its baseline and candidates on its corridor) runs as the review runs it (curve
 speeds, the study's load factor) and civil-only at the trainset's own load factor, with coasting (0.9) and
-in time-allowance mode (+5 %). ``--write FILE`` stores the figures; ``--compare FILE`` prints the largest
+in time-allowance mode (+5 %). The figures are every number of the run's summary, ledger and intensities (complex
+power included) and each station's arrival and departure time. ``--write FILE`` stores the figures; ``--compare FILE`` prints the largest
 relative difference of every figure against a stored file (target: 1e-12) and the time of each run.
 
 Run: ``python benchmarks/tpc_pairs.py --write before.json`` then ``python benchmarks/tpc_pairs.py --compare
@@ -52,13 +53,23 @@ def figures() -> dict[str, dict[str, float]]:
             run = simulate(train, corridor, **options)
             elapsed = time.perf_counter() - t0
             key = f"{train_name} / {corridor_name} / {label}"
-            out[key] = {"run_time_s": run.summary["run_time_s"], "nodes": run.summary["nodes"],
-                        **{f"energy.{k}": v for k, v in run.energy.items()}, "_elapsed_s": elapsed}
+            out[key] = {**run_figures(run), "nodes": run.summary["nodes"], "_elapsed_s": elapsed}
         fast = out[f"{train_name} / {corridor_name} / review"]["run_time_s"]
         run = simulate(train, corridor, restrictions=curves, load_factor=0.0, mode="time_allowance",
                        target_run_time_s=fast * 1.05)
-        out[f"{train_name} / {corridor_name} / allowance"] = {
-            "run_time_s": run.summary["run_time_s"], **{f"energy.{k}": v for k, v in run.energy.items()}}
+        out[f"{train_name} / {corridor_name} / allowance"] = run_figures(run)
+    return out
+
+
+def run_figures(run) -> dict[str, float]:
+    """Every number of a run's summary, ledger, intensities and station times (what the report prints)."""
+    out = {f"summary.{k}": v for k, v in run.summary.items() if isinstance(v, (int, float)) and k != "nodes"}
+    out |= {f"energy.{k}": v for k, v in run.energy.items()}
+    out |= {f"intensity.{k}": v for k, v in run.intensity.items() if isinstance(v, (int, float))}
+    for st in run.stations:
+        out[f"station.{st['name']}.arrival_s"] = st["arrival_s"]
+        out[f"station.{st['name']}.departure_s"] = st["departure_s"]
+    out["run_time_s"] = run.summary["run_time_s"]
     return out
 
 

@@ -37,7 +37,8 @@ AUTO_THRESHOLD_NODES = 150_000
 
 HELPERS = ("table_at", "flush")
 
-KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel", "trajectory_kernel", "merge_kernel")
+KERNELS = ("envelope_kernel", "forward_kernel", "steps_kernel", "flows_kernel", "power_kernel", "trajectory_kernel",
+           "merge_kernel")
 
 PURE = SimpleNamespace(**{name: getattr(_pure, name) for name in KERNELS}, compiled=False)
 
@@ -142,6 +143,7 @@ def _warm(compiled: dict[str, Any]) -> None:
     compiled["flows_kernel"](one, np.zeros(1), np.zeros(1), one, one, one, one, one, 0.0, True, False, False,
                              1.0, 1.0, 1.0, 1.0, 0.0, np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1),
                              np.zeros(14), np.zeros(14))
+    compiled["power_kernel"](one, one, one, one, 0.0, 0.0, np.zeros(3), np.zeros(3))
     compiled["trajectory_kernel"](s, v, one, one, one, one, np.array([0.0, 0.0]), 0.0,
                                   *[np.zeros(2) for _ in range(7)])
     compiled["merge_kernel"](s, s, s, np.ones(1, dtype=np.int64), one, one, one, np.zeros(3), np.zeros(3), np.zeros(3),

@@ -449,6 +449,60 @@ def flows_kernel(traction, electric, friction, dt, eta_g, eta_m, eta_p, receptiv
     return e
 
 
+POWER_REACTIVE, POWER_APPARENT, POWER_ACTIVE = range(3)
+"""Indices of the sums :func:`power_kernel` accumulates over the ac steps: reactive [var s], apparent [VA s] and
+real energy [J] (its magnitude)."""
+POWER_SUMS = 3
+
+
+def power_kernel(dt, line, propulsion, ac, tan_phi, q_aux, part, sums):
+    """Complex power of the ac steps (:func:`ipeep.tpc.ledger.ledger`; the formula of
+    :func:`ipeep.tpc.supply.complex_power`).
+
+    On step ``i`` with real power :math:`P = E_{line} / \\Delta t` at the pantograph and :math:`P_{prop} =
+    E_{prop} / \\Delta t` through the converters, :math:`Q = |P_{prop}| \\tan\\varphi + Q_{aux}` and
+    :math:`S = \\sqrt{P^2 + Q^2}`.
+
+    Parameters
+    ----------
+    dt, line, propulsion : sequence of float
+        Per step: time [s], line energy [J], energy through the power conditioner [J].
+    ac : sequence of float
+        1.0 on a step of an ac section, 0.0 elsewhere (those steps are left out).
+    tan_phi : float
+        :math:`\\tan(\\arccos \\mathrm{pf})` of the propulsion converters [-].
+    q_aux : float
+        Reactive load of the auxiliaries [var].
+    part, sums : mutable sequences of float
+        Zeros on entry (length :data:`POWER_SUMS`); on return ``sums`` holds :math:`\\sum Q \\Delta t`,
+        :math:`\\sum S \\Delta t` and :math:`\\sum |E_{line}|` (indexed by ``POWER_*``; blocks of :data:`BLOCK`
+        ac steps, :func:`flush`).
+
+    Returns
+    -------
+    float
+        The highest apparent power of the ac steps [VA] (0.0 if there are none).
+    """
+    peak = 0.0
+    j = 0
+    for i in range(len(dt)):
+        if ac[i] > 0.0:
+            step = dt[i]
+            p = line[i] / step
+            q = abs(propulsion[i] / step) * tan_phi + q_aux
+            s = math.sqrt(p * p + q * q)
+            part[POWER_REACTIVE] += q * step
+            part[POWER_APPARENT] += s * step
+            part[POWER_ACTIVE] += abs(line[i])
+            if s > peak:
+                peak = s
+            if j % BLOCK == BLOCK - 1:
+                flush(part, sums)
+            j += 1
+    flush(part, sums)
+    return peak
+
+
 def trajectory_kernel(s, v, dt, line, acceleration, effort, dwell, aux_w, position, time, speed, accel, force,
                       power, energy):
     """The trajectory's columns with the dwells inserted (:meth:`ipeep.tpc.run._Setup._trajectory`).

@@ -152,7 +152,7 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
     line, propulsion, drive, motor_in, electric, friction, flow_sums, stored_end = _flows(
         k, traction, electric, friction, dt, etas, np.ones(n) if supply is None else supply.receptivity, aux_w,
         brk.electric_brake == "regenerative", bool(brk.brake_resistors), store is not None, storage)
-    power = _complex(trainset, cap, dt, line, propulsion, supply)
+    power = _complex(k, trainset, cap, dt, line, propulsion, supply)
 
     st, fl = step_sums, flow_sums
     terms = {
@@ -322,9 +322,11 @@ def _flows(k: Any, traction: np.ndarray, electric: np.ndarray, friction: np.ndar
     return line, pc_in - pc_out, into_motor, into_motor, electric, friction, sums, float(store[0])
 
 
-def _complex(trainset: Trainset, cap: Capability, dt: np.ndarray, line: np.ndarray, propulsion: np.ndarray,
+def _complex(k: Any, trainset: Trainset, cap: Capability, dt: np.ndarray, line: np.ndarray, propulsion: np.ndarray,
              supply: Supply | None) -> dict[str, float | None]:
-    """Peak apparent power [kVA], reactive energy [kvarh] and the energy-weighted power factor of the ac steps.
+    """Peak apparent power [kVA], reactive energy [kvarh] and the energy-weighted power factor of the ac steps
+    (:func:`ipeep.tpc.kernels.power_kernel` compiled, or its numpy twin :func:`ipeep.tpc.supply.complex_power`
+    with the kernel's sums: the same bits).
 
     The average power factor is :math:`\\sum |P| \\Delta t / \\sum S \\Delta t` over the steps and dwells on ac
     sections (equal to the propulsion's power factor for a train without auxiliaries).
@@ -336,13 +338,23 @@ def _complex(trainset: Trainset, cap: Capability, dt: np.ndarray, line: np.ndarr
     q_aux = sum(v.auxiliary_reactive_power or 0.0 for v in trainset.vehicles)
     ac = supply.ac
     pf = trainset.propulsion.power_factor or DEFAULT_POWER_FACTOR
-    q, s_va = complex_power(line[ac] / dt[ac], propulsion[ac] / dt[ac], pf, q_aux)
+    if k.compiled:
+        part, sums = jit.outputs(k, kernels.POWER_SUMS, 2)
+        peak_va = k.power_kernel(*jit.inputs(k, dt, line, propulsion, ac), math.tan(math.acos(pf)), q_aux, part,
+                                 sums)
+        reactive_s, apparent_s, active_s = (float(x) for x in sums)
+    else:
+        step = dt[ac]
+        q, s_va = complex_power(line[ac] / step, propulsion[ac] / step, pf, q_aux)
+        reactive_s, apparent_s, active_s = (float(x) for x in _blocked_sums(np.stack((q * step, s_va * step,
+                                                                                     np.abs(line[ac])))))
+        peak_va = float(s_va.max())
     aux_s = math.hypot(cap.auxiliary_power_w, q_aux)
     dwell = supply.dwell_ac_s
-    reactive = float((q * dt[ac]).sum()) + q_aux * dwell
-    apparent = float((s_va * dt[ac]).sum()) + aux_s * dwell
-    active = float(np.abs(line[ac]).sum()) + cap.auxiliary_power_w * dwell
-    peak = max(float(s_va.max()), aux_s if dwell > 0 else 0.0)
+    reactive = reactive_s + q_aux * dwell
+    apparent = apparent_s + aux_s * dwell
+    active = active_s + cap.auxiliary_power_w * dwell
+    peak = max(peak_va, aux_s if dwell > 0 else 0.0)
     return {"peak_apparent_power_kva": peak / 1e3, "reactive_energy_kvarh": reactive / KWH_J,
             "average_power_factor": active / apparent if apparent > 0 else 1.0}
 

@@ -201,7 +201,7 @@ def complex_power(line_w: np.ndarray, propulsion_w: np.ndarray, power_factor: fl
     Sec. A.1.1 a (auxiliary kW and kVAR), A.2 (PDM: complex power on an ac line) [1]_.
     """
     q = np.abs(propulsion_w) * math.tan(math.acos(power_factor)) + auxiliary_reactive_var
-    return q, np.hypot(line_w, q)
+    return q, np.sqrt(line_w * line_w + q * q)
 
 
 def assumptions(trainset: Trainset, corridor: Corridor, start_m: float, end_m: float,

@@ -12,9 +12,11 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from ipeep.model.trainset import PropulsionType
 from ipeep.tpc import jit, kernels
 from ipeep.tpc.capability import SPEED_TABLE_STEP_M_PER_S
-from ipeep.tpc.ledger import _blocked_sums, _flows, _mechanics
+from ipeep.tpc.ledger import _blocked_sums, _complex, _flows, _mechanics
+from ipeep.tpc.supply import Supply
 
 
 class _Cap:
@@ -85,3 +87,35 @@ def test_blocked_sums_are_the_kernels_and_close_to_exact():
     kernels.flush(part, sums)
     assert np.array_equal(_blocked_sums(x), sums)
     assert sums[0] == pytest.approx(float(np.sum(x[0])), rel=1e-15)
+
+
+@pytest.mark.parametrize("share_ac", [1.0, 0.6, 0.0])
+def test_complex_power_twin_matches_the_kernel(share_ac):
+    """The numpy twin (:func:`ipeep.tpc.supply.complex_power` with blocked sums) gives the kernel's bits, on a line
+    that is ac throughout, partly, or not at all (the dc steps are left out)."""
+    rng = np.random.default_rng(11)
+    n = 901
+    dt = rng.uniform(0.1, 4.0, n)
+    line = rng.normal(2e6, 4e6, n)
+    propulsion = line - 35e3 * dt
+    supply = Supply(receptivity=np.ones(n), ac=rng.uniform(0.0, 1.0, n) < share_ac, dwell_ac_s=120.0)
+    vehicles = [SimpleNamespace(auxiliary_reactive_power=20e3), SimpleNamespace(auxiliary_reactive_power=None)]
+    train = SimpleNamespace(propulsion=SimpleNamespace(type=PropulsionType.ELECTRIC, power_factor=0.84),
+                            vehicles=vehicles)
+    cap = SimpleNamespace(auxiliary_power_w=35e3)
+    loop = SimpleNamespace(**vars(jit.PURE))
+    loop.compiled = True
+    twin = _complex(jit.PURE, train, cap, dt, line, propulsion, supply)
+    fast = _complex(loop, train, cap, dt, line, propulsion, supply)
+    assert twin == fast
+    if share_ac == 0.0:
+        assert twin["peak_apparent_power_kva"] is None
+        return
+    ac = supply.ac
+    q = np.abs(propulsion[ac] / dt[ac]) * np.tan(np.arccos(0.84)) + 20e3
+    s = np.hypot(line[ac] / dt[ac], q)
+    assert fast["reactive_energy_kvarh"] == pytest.approx(((q * dt[ac]).sum() + 20e3 * 120.0) / 3.6e6, rel=1e-13)
+    apparent = (s * dt[ac]).sum() + np.hypot(35e3, 20e3) * 120.0
+    assert fast["average_power_factor"] == pytest.approx((np.abs(line[ac]).sum() + 35e3 * 120.0) / apparent,
+                                                          rel=1e-13)
+    assert fast["peak_apparent_power_kva"] == pytest.approx(s.max() / 1e3, rel=1e-15)
