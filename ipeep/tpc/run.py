@@ -51,7 +51,7 @@ from ipeep.tpc.profile import (
     stop_grid,
     uniform_grids,
 )
-from ipeep.tpc.supply import assumptions, line_supply, voltage_factor
+from ipeep.tpc.supply import Sections, assumptions, line_supply, voltage_factor
 from ipeep.units import G0_M_PER_S2, MILE_M, SHORT_TON_KG
 
 DEFAULT_STEP_S = 2.0
@@ -481,7 +481,8 @@ class _Setup:
         length = cap.length_m
         intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
         dwell = float(sum(st.dwell for st in intermediate))
-        supply = line_supply(corridor, s, intermediate) if ts.propulsion.type is PropulsionType.ELECTRIC else None
+        supply = (line_supply(corridor, s, intermediate, self.route.sections)
+                  if ts.propulsion.type is PropulsionType.ELECTRIC else None)
         steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply)
         traj, stations = self._trajectory(s, v, steps)
         run_time = float(traj.time_s[-1])
@@ -621,7 +622,8 @@ class _Route:
     """What a run needs of the corridor alone, worked out once for the runs of every train on it.
 
     The stops, the track profiles (elevation and curvature, :mod:`ipeep.tpc.profile`) with their running
-    integrals, the profile breakpoints, and per train length: the mean elevation at the ends, the uniform grids
+    integrals, the profile breakpoints, the electrification sections (:class:`~ipeep.tpc.supply.Sections`), and
+    per train length: the mean elevation at the ends, the uniform grids
     (:func:`~ipeep.tpc.profile.uniform_grids`, per set of restrictions, step and refinements) and the profile
     geometry at their nodes (the rise of the elevation over the train and its mean curvature, which the train's
     mass turns into forces, :meth:`_Setup.profile_forces`). A sweep's cases differ in the train but share the
@@ -651,6 +653,7 @@ class _Route:
         self.breakpoints = breakpoints(corridor)
         self.elevation = elevation_profile(corridor)
         self.curvature = curvature_profile(corridor)
+        self.sections = Sections.of(corridor)
         self._lock = threading.Lock()
         self._grids: OrderedDict[tuple[Any, ...], tuple[Any, Any]] = OrderedDict()
         self._geometry: OrderedDict[tuple[int, float], tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()

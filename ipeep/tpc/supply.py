@@ -71,7 +71,54 @@ def _section_index(corridor: Corridor, x: np.ndarray) -> np.ndarray:
     return idx
 
 
-def line_supply(corridor: Corridor, s: np.ndarray, stops: Sequence[Station] = ()) -> Supply:
+@dataclass(frozen=True, eq=False)
+class Sections:
+    """The electrification of a corridor as a step function of position: :func:`_section_index` worked out once
+    at the sections' ends and between them, so that a run looks its steps up with one binary search.
+
+    Attributes
+    ----------
+    ends : numpy.ndarray
+        The sections' starts and ends, sorted, each once [m].
+    at_end : numpy.ndarray of int
+        The section index at each of ``ends`` (-1 off the wire).
+    between : numpy.ndarray of int
+        The section index before the first end, between consecutive ends and after the last
+        (``len(ends) + 1`` entries; within one interval it cannot change).
+    receptivity, frequency : numpy.ndarray
+        Per section and a last entry for off the wire (index -1): receptivity [-] (:data:`DEFAULT_RECEPTIVITY`
+        where unstated; 0 off the wire) and frequency [Hz] (0 off the wire and on dc).
+    """
+
+    ends: np.ndarray
+    at_end: np.ndarray
+    between: np.ndarray
+    receptivity: np.ndarray
+    frequency: np.ndarray
+
+    @classmethod
+    def of(cls, corridor: Corridor) -> Sections:
+        """The sections of ``corridor`` (:func:`_section_index` at every end and inside every interval)."""
+        sections = corridor.electrification
+        ends = np.unique(np.array([x for e in sections for x in (e.start, e.end)], dtype=float))
+        inside = (np.concatenate(([ends[0] - 1.0], 0.5 * (ends[:-1] + ends[1:]), [ends[-1] + 1.0])) if ends.size
+                  else np.zeros(1))
+        r = [DEFAULT_RECEPTIVITY if e.receptivity is None else e.receptivity for e in sections]
+        return cls(ends=ends, at_end=_section_index(corridor, ends), between=_section_index(corridor, inside),
+                   receptivity=np.array([*r, 0.0]), frequency=np.array([*(e.frequency for e in sections), 0.0]))
+
+    def index(self, x: np.ndarray) -> np.ndarray:
+        """Index of the section under each position ``x`` [m] (-1 off the wire), as :func:`_section_index`."""
+        x = np.asarray(x, dtype=float)
+        j = np.searchsorted(self.ends, x)
+        if not self.ends.size:
+            return self.between[j]
+        end = np.minimum(j, len(self.ends) - 1)
+        return np.where(self.ends[end] == x, self.at_end[end], self.between[j])
+
+
+def line_supply(corridor: Corridor, s: np.ndarray, stops: Sequence[Station] = (),
+                sections: Sections | None = None) -> Supply:
     """The supply under the head of the train at each step's midpoint.
 
     Parameters
@@ -82,20 +129,30 @@ def line_supply(corridor: Corridor, s: np.ndarray, stops: Sequence[Station] = ()
         Node positions of the trajectory [m].
     stops : sequence of Station
         Intermediate stops (their dwell time counts toward ``dwell_ac_s`` where the section is ac).
+    sections : Sections, optional
+        ``Sections.of(corridor)``, when the caller keeps it for many runs.
 
     Returns
     -------
     Supply
         Off the wire a step has receptivity 0 and is not ac.
+
+    Notes
+    -----
+    The positions ``s`` are increasing, so where no section starts or ends strictly between the first and the last
+    node every step's midpoint lies between the same two ends and every step has the same section.
     """
-    mid = 0.5 * (s[:-1] + s[1:])
-    idx = _section_index(corridor, mid)
-    r = np.array([DEFAULT_RECEPTIVITY if e.receptivity is None else e.receptivity for e in corridor.electrification]
-                 + [0.0])
-    f = np.array([e.frequency for e in corridor.electrification] + [0.0])
-    at = _section_index(corridor, np.array([st.position for st in stops], dtype=float))
+    sections = sections or Sections.of(corridor)
+    ends, f = sections.ends, sections.frequency
+    at = sections.index(np.array([st.position for st in stops], dtype=float)).tolist()
     dwell_ac = float(sum(st.dwell for st, i in zip(stops, at, strict=True) if i >= 0 and f[i] > 0))
-    return Supply(receptivity=r[idx], ac=f[idx] > 0, dwell_ac_s=dwell_ac)
+    first = int(np.searchsorted(ends, s[0], side="right"))
+    n = len(s) - 1
+    if first >= np.searchsorted(ends, s[-1]):  # no section end between the first and the last node: one section
+        i = int(sections.between[first])
+        return Supply(receptivity=np.full(n, sections.receptivity[i]), ac=np.full(n, f[i] > 0), dwell_ac_s=dwell_ac)
+    idx = sections.index(0.5 * (s[:-1] + s[1:]))
+    return Supply(receptivity=sections.receptivity[idx], ac=f[idx] > 0, dwell_ac_s=dwell_ac)
 
 
 def rated_voltage_range(trainset: Trainset) -> tuple[float, float]:

@@ -376,3 +376,28 @@ def test_the_store_power_limit_binds():
     assert 0 < -run.energy["storage_energy_reduction"] <= 10.0 * braking_s * 1.05 / 3600.0
     assert run.energy["storage_losses"] == 0.0
     assert abs(run.ledger_residual_kwh) < 1e-9 * run.energy["gross_input"]
+
+
+@pytest.mark.parametrize("sections", [
+    [],
+    [(0.0, 15000.0, 1.0, 60.0), (15000.0, 20000.0, 0.0, 60.0)],
+    [(1000.0, 9000.0, None, 60.0), (5000.0, 12000.0, 0.5, 0.0), (14000.0, 18000.0, 0.8, 25.0)],
+    [(0.0, 20000.0, 0.9, 60.0), (3000.0, 3000.5, 0.1, 0.0), (3000.5, 6000.0, None, 0.0)],
+])
+def test_the_sections_lookup_is_the_rule_at_and_between_every_end(sections):
+    """``Sections.index`` (one binary search) gives the section of the plain rule (the later of two overlapping
+    sections, a boundary belonging to the later one, -1 in a gap) at every end, on both sides of it and inside."""
+    import numpy as np
+
+    from ipeep.tpc.supply import Sections, _section_index
+
+    corridor = make(corridor_doc(20000.0, electrification=[
+        {"start": f"{a} m", "end": f"{b} m", "voltage": "25 kV" if f else "3 kV", "frequency": f"{f} Hz",
+         **({} if r is None else {"receptivity": r})} for a, b, r, f in sections]))
+    ends = np.array([x for a, b, _, _ in sections for x in (a, b)] + [0.0, 20000.0])
+    x = np.concatenate((ends, np.nextafter(ends, -np.inf), np.nextafter(ends, np.inf),
+                        np.random.default_rng(2).uniform(-100.0, 20100.0, 2000)))
+    lookup = Sections.of(corridor)
+    assert np.array_equal(lookup.index(x), _section_index(corridor, x))
+    assert lookup.receptivity.tolist() == [1.0 if r is None else r for _, _, r, _ in sections] + [0.0]
+    assert lookup.frequency.tolist() == [f for *_, f in sections] + [0.0]
