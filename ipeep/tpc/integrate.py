@@ -121,8 +121,8 @@ def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: 
         what = f" before {ahead[0]}" if ahead else ""
         raise InputError(f"the service brakes cannot hold the train on the down grade{what}: at "
                          f"{place(float(nodes[i]), stations)}, braking effort and resistance do not overcome the grade")
-    starts = [(int(start_i[j]), float(start_x[j]), float(start_v[j])) for j in range(count - 1, -1, -1)]
-    return np.asarray(env, dtype=float), starts
+    index, at, speed = (np.asarray(x[:count])[::-1].tolist() for x in (start_i, start_x, start_v))
+    return np.asarray(env, dtype=float), list(zip(index, at, speed, strict=True))
 
 
 def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
@@ -154,9 +154,8 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
     """
     if not starts:
         return nodes, env, forces, np.arange(len(nodes))
-    idx = np.array([i + 1 for i, _, _ in starts])
-    pos = np.array([x for _, x, _ in starts])
-    at = np.array([v for _, _, v in starts])
+    table = np.array(starts, dtype=float)  # node indices are far below 2**53: exact as floats
+    idx, pos, at = table[:, 0].astype(np.int64) + 1, table[:, 1], table[:, 2]
     keep = (pos > nodes[idx - 1] + EPS) & (pos < nodes[idx] - EPS)
     idx, pos, at = idx[keep], pos[keep], at[keep]
     fat = np.interp(pos, nodes, forces)

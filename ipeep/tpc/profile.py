@@ -85,9 +85,23 @@ class PiecewiseLinear:
         k = np.where(x < xs[0], 0.0, slope[j])
         return cum[j] + (ys[j] * dx + 0.5 * k * dx * dx)
 
+    def rise_over(self, s: np.ndarray, length: float) -> np.ndarray:
+        """:math:`y(s) - y(s - length)` (head and tail evaluated in one call)."""
+        s = np.asarray(s, dtype=float)
+        y = self(_ends(s, length))
+        return (y[:s.size] - y[s.size:]).reshape(s.shape)
+
     def mean_over(self, s: np.ndarray, length: float) -> np.ndarray:
-        """Mean of the function over ``[s - length, s]``."""
-        return (self.integral(s) - self.integral(s - length)) / length
+        """Mean of the function over ``[s - length, s]`` (head and tail evaluated in one call)."""
+        s = np.asarray(s, dtype=float)
+        c = self.integral(_ends(s, length))
+        return ((c[:s.size] - c[s.size:]) / length).reshape(s.shape)
+
+
+def _ends(s: np.ndarray, length: float) -> np.ndarray:
+    """The heads ``s`` and the tails ``s - length`` of a train, flat, heads first."""
+    flat = s.ravel()
+    return np.concatenate((flat, flat - length))
 
 
 def elevation_profile(corridor: Corridor) -> PiecewiseLinear:

@@ -556,9 +556,10 @@ class _Setup:
         """Insert dwells at intermediate stops and accumulate time and energy."""
         n = len(s)
         dwell_at = np.zeros(n)
-        for i in np.nonzero(v == 0.0)[0]:
-            st = self.stop_places.get(round(float(s[i]), 6))
-            if st is not None and 0 < i < n - 1:
+        still = np.nonzero(v[1:-1] == 0.0)[0] + 1
+        for i, x in zip(still.tolist(), s[still].tolist(), strict=True):
+            st = self.stop_places.get(round(x, 6))
+            if st is not None:
                 dwell_at[i] = st.dwell
         aux = float(self.cap.auxiliary_power_w)
         k = jit.kernels(0)
@@ -583,17 +584,17 @@ class _Setup:
             acceleration, effort = np.concatenate((seg_a, [0.0])), np.concatenate((seg_f, [0.0]))
         traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd, acceleration_m_per_s2=acceleration,
                           effort_n=effort, power_w=power, energy_j=energy)
-        stations = []
-        first = np.searchsorted(pos, self.passed_at - 1e-6).tolist()
-        last = (np.searchsorted(pos, self.passed_at + 1e-6, side="right") - 1).tolist()
-        for st, j, k in zip(self.passed, first, last, strict=True):
-            if j >= len(pos) or abs(pos[j] - st.position) > 1e-6:
-                t_pass = float(np.interp(st.position, pos, time))
-                j_t = k_t = t_pass
-            else:
-                j_t, k_t = float(time[j]), float(time[k])
-            stations.append({"name": st.name, "position_m": st.position, "arrival_s": j_t, "departure_s": k_t,
-                             "stop": st.stop})
+        # a station on a node arrives at its first row and departs at its last; one between nodes is passed at
+        # the time interpolated there
+        at = self.passed_at
+        first = np.minimum(np.searchsorted(pos, at - 1e-6), len(pos) - 1)
+        last = np.searchsorted(pos, at + 1e-6, side="right") - 1
+        on_node = np.abs(pos[first] - at) <= 1e-6
+        passing = np.interp(at, pos, time)
+        arrival = np.where(on_node, time[first], passing).tolist()
+        departure = np.where(on_node, time[last], passing).tolist()
+        stations = [{"name": st.name, "position_m": st.position, "arrival_s": a, "departure_s": d, "stop": st.stop}
+                    for st, a, d in zip(self.passed, arrival, departure, strict=True)]
         return traj, stations
 
 
@@ -690,7 +691,7 @@ class _Route:
         :math:`h(x) - h(x - L)` [m], and the mean curvature over it [rad]; kept for the grids' node arrays."""
 
         def build() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            return (x, self.elevation(x) - self.elevation(x - length_m), self.curvature.mean_over(x, length_m))
+            return x, self.elevation.rise_over(x, length_m), self.curvature.mean_over(x, length_m)
 
         if not any(x is nodes for grids in list(self._grids.values()) for nodes, _ in grids):
             return build()[1:]
