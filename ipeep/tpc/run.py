@@ -657,10 +657,15 @@ class _Route:
         self.sections = Sections.of(corridor)
         self._lock = threading.Lock()
         self._grids: OrderedDict[tuple[Any, ...], tuple[Any, Any]] = OrderedDict()
+        self._grid_nodes: dict[int, np.ndarray] = {}
+        """The node arrays of the grids kept, by identity (rebuilt when a grid is added: iterating ``_grids``
+        would hash its long keys again)."""
         self._geometry: OrderedDict[tuple[int, float], tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()
         self._mean_elevation: OrderedDict[float, np.ndarray] = OrderedDict()
 
-    def _kept(self, held: OrderedDict[Any, Any], key: Any, build: Any) -> Any:
+    def _kept(self, held: OrderedDict[Any, Any], key: Any, build: Any, changed: Any = None) -> Any:
+        """``held[key]``, or ``build()`` kept there (the oldest of more than :data:`GRIDS_KEPT` dropped, then
+        ``changed()`` called under the lock)."""
         with self._lock:
             found = held.get(key)
             if found is not None:
@@ -671,6 +676,8 @@ class _Route:
             held[key] = found
             while len(held) > self.GRIDS_KEPT:
                 held.popitem(last=False)
+            if changed is not None:
+                changed()
         return found
 
     def uniform_grids(self, restrictions: Sequence[SpeedRestriction], length_m: float, step_s: float,
@@ -684,7 +691,11 @@ class _Route:
             fixed = np.concatenate((self.stop_positions, bp, bp + length_m))
             return uniform_grids(self.start_m, self.end_m, fixed, restrictions, length_m, step_s, refine)
 
-        return self._kept(self._grids, key, build)
+        return self._kept(self._grids, key, build, self._index_grids)
+
+    def _index_grids(self) -> None:
+        """Rebuild :attr:`_grid_nodes` (under the lock, after a grid was added and the oldest dropped)."""
+        self._grid_nodes = {id(nodes): nodes for pair in self._grids.values() for nodes, _ in pair}
 
     def profile_at(self, x: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
         """The rise of the elevation over a train of ``length_m`` [m] with its head at ``x`` [m],
@@ -693,7 +704,7 @@ class _Route:
         def build() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return x, self.elevation.rise_over(x, length_m), self.curvature.mean_over(x, length_m)
 
-        if not any(x is nodes for grids in list(self._grids.values()) for nodes, _ in grids):
+        if self._grid_nodes.get(id(x)) is not x:
             return build()[1:]
         # each entry holds its node array, so the id it is keyed by is not reused while it is kept
         _, rise, curvature = self._kept(self._geometry, (id(x), length_m), build)
