@@ -344,6 +344,9 @@ def check_restrictions(restrictions: Sequence[SpeedRestriction], stops: Sequence
     InputError
         Naming the restriction's reason and its place (milepost and nearest station).
     """
+    table = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).reshape(-1, 3)
+    if np.isfinite(table).all() and (table[:, 1] > table[:, 0]).all() and (table[:, 2] > 0).all():
+        return  # all obeyable (the common case); otherwise name the first that is not
     for r in restrictions:
         if not (math.isfinite(r.start_m) and math.isfinite(r.end_m) and math.isfinite(r.speed_m_per_s)):
             raise InputError(f"speed restriction {r.reason!r} has a non-finite start, end or speed")

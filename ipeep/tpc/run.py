@@ -227,18 +227,29 @@ def civil_restrictions(trainset: Trainset, corridor: Corridor) -> list[SpeedRest
     Sec. A.1.1 e (speed restriction versus position), table 2-2 (civil versus train dependent,
     signalling without cab signals: 79 mph).
     """
-    end = corridor.route_length_m
-    out = [SpeedRestriction(0.0, end, corridor.max_speed, "line speed"),
-           SpeedRestriction(0.0, end, trainset.max_speed, "train maximum speed")]
-    if trainset.operation.cruise_speed is not None:
-        out.append(SpeedRestriction(0.0, end, trainset.operation.cruise_speed, "cruising speed cap"))
-    out += [SpeedRestriction(x.start, x.end, x.speed, x.reason or "civil") for x in corridor.speed_limits]
+    return _civil(trainset, corridor, _corridor_limits(corridor))
+
+
+def _corridor_limits(corridor: Corridor) -> list[SpeedRestriction]:
+    """The corridor's own part of :func:`civil_restrictions`, in its order: civil limits, signalling, curves' own
+    speeds (the same for every train: a route keeps it)."""
+    out = [SpeedRestriction(x.start, x.end, x.speed, x.reason or "civil") for x in corridor.speed_limits]
     out += [SpeedRestriction(x.start, x.end, x.max_speed, f"signalling: {x.system}") for x in corridor.signalling]
     for i, c in enumerate(corridor.curves):
         if c.speed is not None:
             a, b = c.extent
             out.append(SpeedRestriction(a, b, c.speed, f"curve {c.name or i + 1}: civil"))
-    return sorted(out, key=lambda r: (r.start_m, r.end_m))
+    return out
+
+
+def _civil(trainset: Trainset, corridor: Corridor, own: list[SpeedRestriction]) -> list[SpeedRestriction]:
+    """:func:`civil_restrictions` from the corridor's own limits ``own`` (:func:`_corridor_limits`)."""
+    end = corridor.route_length_m
+    out = [SpeedRestriction(0.0, end, corridor.max_speed, "line speed"),
+           SpeedRestriction(0.0, end, trainset.max_speed, "train maximum speed")]
+    if trainset.operation.cruise_speed is not None:
+        out.append(SpeedRestriction(0.0, end, trainset.operation.cruise_speed, "cruising speed cap"))
+    return sorted(out + own, key=lambda r: (r.start_m, r.end_m))
 
 
 def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[SpeedRestriction] | None = None,
@@ -403,7 +414,7 @@ class _Setup:
         self.start_m, self.end_m = route.start_m, route.end_m
         self.passed = route.passed
         _check_supply(trainset, corridor, self.start_m, self.end_m)
-        merged = civil_restrictions(trainset, corridor) + list(restrictions)
+        merged = _civil(trainset, corridor, route.civil) + list(restrictions)
         self.station_places = route.station_places
         check_restrictions(merged, route.stop_places, self.station_places)
         self.restrictions = merged
@@ -623,8 +634,8 @@ class _Route:
     """What a run needs of the corridor alone, worked out once for the runs of every train on it.
 
     The stops, the track profiles (elevation and curvature, :mod:`ipeep.tpc.profile`) with their running
-    integrals, the profile breakpoints, the electrification sections (:class:`~ipeep.tpc.supply.Sections`), and
-    per train length: the mean elevation at the ends, the uniform grids
+    integrals, the profile breakpoints, the electrification sections (:class:`~ipeep.tpc.supply.Sections`), the
+    corridor's own speed limits, and per train length: the mean elevation at the ends, the uniform grids
     (:func:`~ipeep.tpc.profile.uniform_grids`, per set of restrictions, step and refinements) and the profile
     geometry at their nodes (the rise of the elevation over the train and its mean curvature, which the train's
     mass turns into forces, :meth:`_Setup.profile_forces`). A sweep's cases differ in the train but share the
@@ -655,6 +666,7 @@ class _Route:
         self.elevation = elevation_profile(corridor)
         self.curvature = curvature_profile(corridor)
         self.sections = Sections.of(corridor)
+        self.civil = _corridor_limits(corridor)
         self._lock = threading.Lock()
         self._grids: OrderedDict[tuple[Any, ...], tuple[Any, Any]] = OrderedDict()
         self._grid_nodes: dict[int, np.ndarray] = {}
@@ -684,7 +696,9 @@ class _Route:
                       refine: tuple[tuple[float, float, int], ...]) -> tuple[Any, Any]:
         """:func:`~ipeep.tpc.profile.uniform_grids` of this route for these restrictions (all of them, civil and
         train-dependent), train length [m], step [s] and refinements."""
-        key = (tuple((r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions), length_m, step_s, refine)
+        # the limits' bytes: a key cheap to hash (a tuple of tuples of floats hashes every float at each lookup)
+        limits = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).tobytes()
+        key = (limits, length_m, step_s, refine)
 
         def build() -> tuple[Any, Any]:
             bp = self.breakpoints
