@@ -2,9 +2,10 @@
 
 Each pair of a bundled study (its baseline and candidates on its corridor) runs as the review runs it (curve
 speeds, the study's load factor) and civil-only at the trainset's own load factor, with coasting (0.9) and
-in time-allowance mode (+5 %). The figures are every number of the run's summary, ledger and intensities (complex
-power included) and each station's arrival and departure time. ``--write FILE`` stores the figures; ``--compare FILE`` prints the largest
-relative difference of every figure against a stored file (target: 1e-12) and the time of each run.
+in time-allowance mode (+5 %). The figures are every number of the run's summary, ledger and intensities
+(complex power included) and each station's arrival and departure time. ``--write FILE`` stores the figures;
+``--compare FILE`` prints the largest relative difference of every figure against a stored file (target: 1e-12)
+and the time of each run.
 
 Run: ``python benchmarks/tpc_pairs.py --write before.json`` then ``python benchmarks/tpc_pairs.py --compare
 before.json`` after a change.
