@@ -12,7 +12,9 @@ References
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -124,6 +126,45 @@ class Capability:
         """Service deceleration [m/s^2] on level tangent track (positive), brake limited."""
         d = (self.lookup(self.brake, v) + self.resistance(v)) / self.effective_mass_kg
         return np.minimum(d, self.service_deceleration_m_per_s2)
+
+
+class LevelCurves(Mapping[str, np.ndarray]):
+    """The level tangent track curves of figure A-4 of a run: ``speed_m_per_s`` (200 points from 0 to 1.1 x the
+    run's top speed), ``tractive_effort_n``, ``braking_effort_n``, ``electric_brake_effort_n`` [N],
+    ``acceleration_m_per_s2`` and ``deceleration_m_per_s2`` [m/s^2] (:class:`Capability`).
+
+    Worked out on first access (most runs are never drawn); each run has its own arrays. Pickled, it is the plain
+    dict of the curves.
+    """
+
+    KEYS = ("speed_m_per_s", "tractive_effort_n", "braking_effort_n", "electric_brake_effort_n",
+            "acceleration_m_per_s2", "deceleration_m_per_s2")
+
+    def __init__(self, cap: Capability, top_m_per_s: float):
+        self._cap, self._top = cap, top_m_per_s
+        self._curves: dict[str, np.ndarray] | None = None
+
+    def _built(self) -> dict[str, np.ndarray]:
+        if self._curves is None:
+            cap = self._cap
+            level = np.linspace(0.0, self._top * 1.1 if self._top > 0 else 1.0, 200)
+            self._curves = dict(zip(self.KEYS, (
+                level, cap.lookup(cap.tractive, level), cap.lookup(cap.brake, level),
+                cap.lookup(cap.electric_brake, level), cap.acceleration_level(level), cap.deceleration_level(level),
+            ), strict=True))
+        return self._curves
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return self._built()[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.KEYS)
+
+    def __len__(self) -> int:
+        return len(self.KEYS)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return dict, (self._built(),)
 
 
 def capability(trainset: Trainset, load_factor: float | None = None, *, top_speed_m_per_s: float | None = None,

@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 import threading
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,7 +39,7 @@ from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
 from ipeep.restrictions import SpeedRestriction
 from ipeep.tpc import jit
-from ipeep.tpc.capability import capability
+from ipeep.tpc.capability import LevelCurves, capability
 from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
 from ipeep.tpc.ledger import CapabilityError, ledger, potential_energy_reduction, to_kwh
 from ipeep.tpc.profile import (
@@ -75,8 +75,6 @@ SETUP_CACHE_SIZE = 16
 """Setups (grid, profile forces, capability tables) of the most recent train/route/options kept for reuse."""
 _setups: OrderedDict[tuple[Any, ...], _Setup] = OrderedDict()
 _setups_lock = threading.Lock()
-CURVES_PER_SETUP = 8
-"""Capability curves (one per top speed) a setup keeps; a time-allowance search meets a new top speed each run."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -131,9 +129,10 @@ class Run:
         All restrictions the run obeyed.
     assumptions : list of str
         Defaults the run applied for data the inputs did not state (line receptivity, power factor, ...).
-    capability : dict of numpy.ndarray
-        Level tangent track curves (figure A-4): ``speed_m_per_s``, ``tractive_effort_n``,
-        ``braking_effort_n``, ``acceleration_m_per_s2``, ``deceleration_m_per_s2``.
+    capability : mapping of str to numpy.ndarray
+        Level tangent track curves (figure A-4, :class:`~ipeep.tpc.capability.LevelCurves`): ``speed_m_per_s``,
+        ``tractive_effort_n``, ``braking_effort_n``, ``electric_brake_effort_n``, ``acceleration_m_per_s2``,
+        ``deceleration_m_per_s2``.
     """
 
     summary: dict[str, Any]
@@ -143,7 +142,7 @@ class Run:
     stations: list[dict[str, Any]]
     ledger_residual_kwh: float
     restrictions: list[SpeedRestriction] = field(default_factory=list)
-    capability: dict[str, np.ndarray] = field(default_factory=dict)
+    capability: Mapping[str, np.ndarray] = field(default_factory=dict)
     assumptions: list[str] = field(default_factory=list)
 
     def segments(self) -> list[dict[str, Any]]:
@@ -440,7 +439,6 @@ class _Setup:
         node_caps[index] = 0.0
         self.node_caps = node_caps
         self.load_factor = trainset.operation.load_factor if load_factor is None else load_factor
-        self._curves: dict[float, dict[str, np.ndarray]] = {}
         vehicles = trainset.vehicles
         self.consist = (len(vehicles), trainset.trailing_vehicles, trainset.seats, self.cap.mass_kg / SHORT_TON_KG,
                         sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG)
@@ -539,29 +537,10 @@ class _Setup:
             intensity["gallons_per_mile"] = energy["fuel_gallons"] / miles
             intensity["seat_miles_per_gallon"] = (seats * miles / energy["fuel_gallons"]
                                                   if seats and energy["fuel_gallons"] > 0 else None)
-        curves = {name: column.copy() for name, column in self._capability_curves(float(v.max())).items()}
+        curves = LevelCurves(cap, float(v.max()))
         return Run(summary=summary, energy=energy, intensity=intensity, trajectory=traj, stations=stations,
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
                    assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
-
-    def _capability_curves(self, top_m_per_s: float) -> dict[str, np.ndarray]:
-        """Level tangent track curves of figure A-4 up to 1.1 x the run's top speed [m/s], 200 points (built once
-        per top speed: runs of one setup mostly share it)."""
-        curves = self._curves.get(top_m_per_s)
-        if curves is None:
-            cap = self.cap
-            level = np.linspace(0.0, top_m_per_s * 1.1 if top_m_per_s > 0 else 1.0, 200)
-            curves = {
-                "speed_m_per_s": level,
-                "tractive_effort_n": cap.lookup(cap.tractive, level),
-                "braking_effort_n": cap.lookup(cap.brake, level),
-                "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
-                "acceleration_m_per_s2": cap.acceleration_level(level),
-                "deceleration_m_per_s2": cap.deceleration_level(level),
-            }
-            if len(self._curves) < CURVES_PER_SETUP:
-                self._curves[top_m_per_s] = curves
-        return curves
 
     def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""

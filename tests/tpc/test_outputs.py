@@ -102,6 +102,20 @@ def test_plots_show_restrictions_stations_power_and_figure_a4(tmp_path):
     assert round(run.energy["aerodynamic"], 9) in widths
 
 
+def test_capability_curves_are_worked_out_on_access_and_pickle_as_a_dict():
+    import pickle
+
+    train, corridor = make(trainset_doc()), make(corridor_doc())
+    first, again = simulate(train, corridor), simulate(train, corridor)
+    assert first.capability._curves is None  # nothing built until a curve is read
+    plain = pickle.loads(pickle.dumps(first.capability))
+    assert type(plain) is dict and list(plain) == list(first.capability)
+    for name, column in first.capability.items():
+        assert np.array_equal(plain[name], column) and np.array_equal(again.capability[name], column)
+        assert again.capability[name] is not column  # each run its own arrays
+    assert first.capability["speed_m_per_s"][-1] == pytest.approx(1.1 * first.summary["top_speed_m_per_s"])
+
+
 def test_level_tangent_capability_is_figure_a4():
     # test EMU: 200 t, 200 kN to 25 m/s then 5 MW / v; R = 2000 + 30 v + 5 v^2; no rotating mass
     run = simulate(make(trainset_doc()), make(corridor_doc()))
