@@ -2,9 +2,9 @@
 
 An executor takes a function of ``(context, chunk)`` (a chunk is a list of cases) and yields each chunk's
 records as soon as that chunk completes, in whatever order chunks finish. The context (base models and case
-function) is pickled once per sweep for the pool (:class:`Shipped`: each worker unpickles it once and keeps it
-for the chunks that follow) and scattered once to a Dask cluster. At most a few chunks per worker are in flight,
-so an interrupted sweep loses little and memory stays bounded. Workers pay the first-use costs (imports, the
+function) is pickled once per sweep for the pool (:class:`Shipped`: it goes to each worker with its first chunk,
+which unpickles it once and keeps it for the chunks that follow) and scattered once to a Dask cluster. At most
+a few chunks per worker are in flight, so an interrupted sweep loses little and memory stays bounded. Workers pay the first-use costs (imports, the
 unit registry, the compiled kernels) before their first case (:mod:`ipeep.sweep.preload`). Dask is imported
 only when a Dask executor is made.
 """
@@ -18,8 +18,9 @@ import multiprocessing
 import os
 import pickle
 import secrets
+import signal
+import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from concurrent import futures
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
@@ -38,6 +39,8 @@ MIN_CHUNK = 2
 """Cases per chunk at least, once a plan has that many for every worker twice over: a chunk's round trip costs
 the parent about 0.5 ms of CPU on this machine (submitting, the pool's threads, its result, a journal append),
 a sixth of a case; a smaller plan runs in chunks of one case, spread over every worker."""
+CLOSE_TIMEOUT_S = 60.0
+"""How long :meth:`PoolExecutor.close` lets its workers finish the chunks they hold before it terminates them [s]."""
 PRELOAD = ("ipeep.sweep.preload",)
 """Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
 
@@ -62,9 +65,9 @@ def default_chunk_size(cases: int, workers: int) -> int:
 class Shipped:
     """A sweep context pickled once by the parent, with a token new to each sweep.
 
-    Every chunk sent to a pool worker carries these bytes (copying them is cheap); the worker unpickles them
-    only when the token is new to it (:func:`call_shipped`), so the validated models are rebuilt once per worker
-    and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
+    A pool worker's first chunk of a sweep carries these bytes, its later chunks the token alone (an empty
+    payload); the worker unpickles them only when the token is new to it (:func:`call_shipped`), so the
+    validated models are rebuilt once per worker and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
     with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
     the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
     """
@@ -83,12 +86,11 @@ _received: dict[str, Any] = {}
 
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
     """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
-    context = _received.get(shipped.token)
-    if context is None:
+    if shipped.token not in _received:
         context = pickle.loads(shipped.payload)
         _received.clear()
         _received[shipped.token] = context
-    return fn(context, chunk)
+    return fn(_received[shipped.token], chunk)
 
 
 def call_warmed(fn: ChunkFunction, context: Any, chunk: list[Any]) -> list[dict[str, Any]]:
@@ -128,11 +130,57 @@ class InProcessExecutor(Executor):
             yield fn(context, chunk)
 
 
-class PoolExecutor(Executor):
-    """A local pool of worker processes (``concurrent.futures.ProcessPoolExecutor``).
+class PoolError(RuntimeError):
+    """A pool worker process stopped before it answered (killed, out of memory, a crash in compiled code)."""
 
-    Workers start from a fork server that has already imported ipeep, so starting them is cheap and no
-    thread of the parent (e.g. a progress bar) is forked.
+
+def _serve(conn: Any) -> None:
+    """A pool worker's loop: run each ``(seq, fn, shipped, chunk)`` sent on ``conn`` and send back ``(seq, ok,
+    result or exception)``, until ``None`` or the parent's end of the pipe closes. Interrupts from the terminal
+    are left to the parent (it stops the pool)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):
+            return
+        if message is None:
+            return
+        seq, fn, shipped, chunk = message
+        try:
+            answer = (seq, True, call_shipped(fn, shipped, chunk))
+        except BaseException as exc:  # noqa: BLE001 - the parent raises it
+            answer = (seq, False, exc)
+        try:
+            conn.send(answer)
+        except Exception as exc:  # an unpicklable result or exception: say what it was
+            conn.send((seq, False, PoolError(f"a chunk's result could not be sent back: {type(exc).__name__}: "
+                                             f"{exc}")))
+
+
+@dataclass
+class _Worker:
+    """One worker process of a :class:`PoolExecutor`, its end of the pipe and what the parent knows of it."""
+
+    process: Any
+    conn: Any
+    in_flight: set[int]
+    token: str = ""
+    """The token of the last sweep context sent to it (later chunks of that sweep go without the payload)."""
+
+
+class PoolExecutor(Executor):
+    """A local pool of worker processes, each fed through its own pipe.
+
+    Workers start (at the first sweep) from a fork server that has already imported ipeep, so starting them is
+    cheap and no thread of the parent (e.g. a progress bar) is forked. The parent sends each chunk straight to a
+    worker with room (at most :data:`IN_FLIGHT_PER_WORKER` chunks in flight each) and waits on the workers'
+    pipes for the results: it runs no thread of its own, and a chunk's round trip costs it about 40 us of CPU on
+    this machine (about 260 us through ``concurrent.futures``' queues and threads). Each worker gets the sweep's
+    context bytes with its first chunk of the sweep only (:class:`Shipped`).
+
+    A worker that stops before it answers breaks the pool: the sweep raises :class:`PoolError` (the cases
+    journaled so far are kept) and so does every later sweep on this pool.
     """
 
     def __init__(self, workers: int | None = None):
@@ -142,36 +190,84 @@ class PoolExecutor(Executor):
         self.workers = workers
         self.description = f"process pool of {workers}"
         methods = multiprocessing.get_all_start_methods()
-        ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+        self._ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
         if "forkserver" in methods:
-            ctx.set_forkserver_preload([m for m in PRELOAD if importlib.util.find_spec(m) is not None])
+            self._ctx.set_forkserver_preload([m for m in PRELOAD if importlib.util.find_spec(m) is not None])
             # start the fork server now: it imports ipeep and loads the compiled kernels while the caller
-            # goes on (e.g. runs the baseline case), instead of when the first chunk is submitted
+            # goes on (e.g. loads the plan), instead of when the first chunk is sent
             from multiprocessing import forkserver
 
             forkserver.ensure_running()
-        self._pool = futures.ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+        self._pool: list[_Worker] = []
+        self._broken: str | None = None
+        self._seq = itertools.count()
+
+    def _start(self) -> list[_Worker]:
+        if self._broken is not None:
+            raise PoolError(self._broken)
+        while len(self._pool) < self.workers:
+            parent, child = self._ctx.Pipe()
+            process = self._ctx.Process(target=_serve, args=(child,), daemon=True, name="ipeep-sweep-worker")
+            process.start()
+            child.close()
+            self._pool.append(_Worker(process, parent, set()))
+        return self._pool
+
+    def _lost(self, worker: _Worker) -> PoolError:
+        """Mark the pool broken by the loss of ``worker``."""
+        worker.process.join(1.0)
+        self._broken = (f"sweep worker {worker.process.pid} stopped unexpectedly (exit code "
+                        f"{worker.process.exitcode}); the cases journaled so far are kept, run the sweep again to "
+                        "finish it")
+        return PoolError(self._broken)
+
+    def _send(self, worker: _Worker, message: tuple[Any, ...]) -> None:
+        try:
+            worker.conn.send(message)
+        except OSError:
+            raise self._lost(worker) from None
+
+    def _receive(self, worker: _Worker) -> tuple[int, bool, Any]:
+        """The next answer of ``worker``; a worker gone quiet breaks the pool."""
+        try:
+            seq, ok, value = worker.conn.recv()
+        except (EOFError, OSError):
+            raise self._lost(worker) from None
+        worker.in_flight.discard(seq)
+        return seq, ok, value
 
     def map_unordered(self, fn: ChunkFunction, context: Any, chunks: Iterable[list[Any]]) -> Iterator[list[dict]]:
-        pending: set[futures.Future] = set()
+        from multiprocessing.connection import wait
+
+        pool = self._start()
         todo = iter(chunks)
-        limit = IN_FLIGHT_PER_WORKER * self.workers
         shipped = Shipped.of(context)
-
-        def refill() -> None:
-            for chunk in itertools.islice(todo, max(0, limit - len(pending))):
-                pending.add(self._pool.submit(call_shipped, fn, shipped, chunk))
-
-        try:
-            refill()
-            while pending:
-                done, pending = futures.wait(pending, return_when=futures.FIRST_COMPLETED)
-                refill()  # before the caller gets the results: journaling them takes a while (fsync)
-                for future in done:
-                    yield future.result()
-        finally:
-            for future in pending:
-                future.cancel()
+        light = Shipped(shipped.token, b"")
+        mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)
+        more = True
+        while True:
+            for worker in pool:  # fill every worker up to its limit
+                while more and len(worker.in_flight) < IN_FLIGHT_PER_WORKER:
+                    chunk = next(todo, None)
+                    if chunk is None:
+                        more = False
+                        break
+                    seq = next(self._seq)
+                    self._send(worker, (seq, fn, light if worker.token == shipped.token else shipped, chunk))
+                    worker.token = shipped.token
+                    worker.in_flight.add(seq)
+                    mine.add(seq)
+            if not mine:
+                return
+            busy = {w.conn: w for w in pool if w.in_flight}
+            for conn in wait(list(busy)):
+                seq, ok, value = self._receive(busy[conn])
+                if seq not in mine:
+                    continue  # the answer to a chunk of a sweep its caller stopped reading
+                mine.discard(seq)
+                if not ok:
+                    raise value
+                yield value
 
     def worker_cpu_seconds(self) -> float | None:
         """CPU time [s] the pool's live worker processes have used so far (user plus system), from ``/proc``.
@@ -195,12 +291,37 @@ class PoolExecutor(Executor):
         dict of int to float, or None
             None where ``/proc`` is not available (not Linux).
         """
-        processes = getattr(self._pool, "_processes", None) or {}
-        times = {pid: _cpu_seconds(pid) for pid in list(processes)}
+        times = {w.process.pid: _cpu_seconds(w.process.pid) for w in self._pool if w.process.is_alive()}
         return None if None in times.values() else times  # type: ignore[return-value]
 
-    def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
+    def close(self, timeout_s: float = CLOSE_TIMEOUT_S) -> None:
+        """Stop the workers: each finishes the chunks it holds (their answers are read and dropped) and exits;
+        one still running after ``timeout_s`` [s] is terminated."""
+        from multiprocessing.connection import wait
+
+        pool, self._pool = self._pool, []
+        for worker in pool:
+            try:
+                worker.conn.send(None)
+            except OSError:  # already gone
+                pass
+        deadline = time.monotonic() + timeout_s
+        running = {w.process.sentinel for w in pool}
+        owing = [w.conn for w in pool]  # answers still to come are read and dropped, so no worker blocks on them
+        while running and time.monotonic() < deadline:
+            for item in wait([*running, *owing], timeout=max(0.0, deadline - time.monotonic())):
+                if item in running:
+                    running.discard(item)
+                    continue
+                try:
+                    item.recv()
+                except (EOFError, OSError):
+                    owing.remove(item)
+        for worker in pool:
+            if worker.process.is_alive():
+                worker.process.terminate()
+            worker.process.join()
+            worker.conn.close()
 
 
 def _cpu_seconds(pid: int) -> float | None:

@@ -78,3 +78,17 @@ def stamped_run(inputs: CaseInputs) -> dict:
     """:func:`fake_run` with a stamp new to each call (output ``process.stamp``: the process id and a clock
     reading in nanoseconds), so a test sees which results were computed afresh."""
     return {**fake_run(inputs), "process": {"stamp": f"{os.getpid()}:{time.perf_counter_ns()}"}}
+
+
+def chunk_echo(context: object, chunk: list) -> list:
+    """A chunk function: each item with the worker's process id, after ``item["sleep"]`` seconds; an item with
+    ``"raise"`` raises an InputError naming it, one with ``"exit"`` ends the worker process at once."""
+    out = []
+    for item in chunk:
+        time.sleep(item.get("sleep", 0.0))
+        if "raise" in item:
+            raise InputError(f"refused {item['raise']}", field="case")
+        if "exit" in item:
+            os._exit(3)
+        out.append({**item, "pid": os.getpid(), "context": context})
+    return out

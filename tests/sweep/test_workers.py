@@ -7,6 +7,7 @@ import pickle
 import shutil
 from pathlib import Path
 
+import pytest
 import yaml
 
 from ipeep.data import path as bundled
@@ -16,7 +17,7 @@ from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
 from tests.conftest import CORRIDOR
-from tests.sweep.fakes import fake_run, late_baseline_run, pid_run, stamped_run, worker_state
+from tests.sweep.fakes import chunk_echo, fake_run, late_baseline_run, pid_run, stamped_run, worker_state
 
 
 def echo(context: object, chunk: list) -> list:
@@ -227,3 +228,44 @@ def test_the_fingerprint_is_the_hash_of_the_whole_base_as_before(tmp_path):
     et403.write_text(et403.read_text().replace("name: ET 403", "name: ET 404"))
     changed = build_context(load_plan(plan), plan)
     assert changed.fingerprint() == whole(changed) != context.fingerprint()
+
+
+def test_the_pool_answers_every_chunk_once_and_drops_the_answers_of_an_abandoned_sweep():
+    """Chunks come back, each once, from both workers; a sweep whose caller stops reading leaves answers in
+    flight, which the next sweep on the pool drops rather than takes for its own."""
+    with PoolExecutor(2) as pool:
+        first = pool.map_unordered(chunk_echo, "a", [[{"n": i, "sleep": 0.05}] for i in range(6)])
+        next(first)
+        first.close()  # four chunks are still in flight
+        chunks = [[{"n": i}, {"n": i + 100}] for i in range(9)]
+        got = [r for records in pool.map_unordered(chunk_echo, "b", chunks) for r in records]
+        assert sorted(r["n"] for r in got) == sorted(x["n"] for c in chunks for x in c)
+        assert {r["context"] for r in got} == {"b"} and len({r["pid"] for r in got}) == 2
+
+
+def test_an_error_in_a_chunk_reaches_the_caller_and_the_pool_goes_on():
+    from ipeep.errors import InputError
+
+    with PoolExecutor(1) as pool:
+        with pytest.raises(InputError, match="refused 7"):
+            list(pool.map_unordered(chunk_echo, None, [[{"n": 1}], [{"raise": 7}]]))
+        assert [r["n"] for c in pool.map_unordered(chunk_echo, None, [[{"n": 2}]]) for r in c] == [2]
+
+
+def test_a_worker_that_dies_breaks_the_pool_with_a_clear_error():
+    from ipeep.sweep.executors import PoolError
+
+    with PoolExecutor(2) as pool:
+        with pytest.raises(PoolError, match="stopped unexpectedly .*exit code 3.*journaled so far are kept"):
+            list(pool.map_unordered(chunk_echo, None, [[{"n": 1}], [{"exit": True}], [{"n": 2}]]))
+        with pytest.raises(PoolError, match="stopped unexpectedly"):
+            list(pool.map_unordered(chunk_echo, None, [[{"n": 3}]]))
+
+
+def test_closing_the_pool_stops_workers_that_still_hold_chunks():
+    pool = PoolExecutor(2)
+    results = pool.map_unordered(chunk_echo, None, [[{"n": i, "sleep": 0.2}] for i in range(4)])
+    next(results)
+    processes = [w.process for w in pool._pool]
+    pool.close(timeout_s=5.0)
+    assert processes and not any(p.is_alive() for p in processes)
