@@ -4,9 +4,9 @@ An executor takes a function of ``(context, chunk)`` (a chunk is a list of cases
 records as soon as that chunk completes, in whatever order chunks finish. The context (base models and case
 function) is pickled once per sweep for the pool (:class:`Shipped`: it goes to each worker with its first chunk,
 which unpickles it once and keeps it for the chunks that follow) and scattered once to a Dask cluster. At most
-a few chunks per worker are in flight, so an interrupted sweep loses little and memory stays bounded. Workers pay the first-use costs (imports, the
-unit registry, the compiled kernels) before their first case (:mod:`ipeep.sweep.preload`). Dask is imported
-only when a Dask executor is made.
+a few chunks per worker are in flight, so an interrupted sweep loses little and memory stays bounded. Workers
+pay the first-use costs (imports, the unit registry, the compiled kernels) before their first case
+(:mod:`ipeep.sweep.preload`). Dask is imported only when a Dask executor is made.
 """
 
 from __future__ import annotations
@@ -67,9 +67,9 @@ class Shipped:
 
     A pool worker's first chunk of a sweep carries these bytes, its later chunks the token alone (an empty
     payload); the worker unpickles them only when the token is new to it (:func:`call_shipped`), so the
-    validated models are rebuilt once per worker and sweep rather than once per chunk, and the same context object reaches every chunk the worker runs (and
-    with it the worker's case cache, :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of
-    the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
+    validated models are rebuilt once per worker and sweep rather than once per chunk, and the same context
+    object reaches every chunk the worker runs (and with it the worker's case cache,
+    :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
     """
 
     token: str
