@@ -69,7 +69,8 @@ class Shipped:
     payload); the worker unpickles them only when the token is new to it (:func:`call_shipped`), so the
     validated models are rebuilt once per worker and sweep rather than once per chunk, and the same context
     object reaches every chunk the worker runs (and with it the worker's case cache,
-    :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of the bytes: a sweep run again on the same pool starts from a fresh context and computes every case again.
+    :func:`ipeep.sweep.cases.chunk_cache`). The token is random, not a hash of the bytes: a sweep run again on
+    the same pool starts from a fresh context and computes every case again.
     """
 
     token: str
