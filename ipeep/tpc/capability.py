@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -107,6 +108,11 @@ class Capability:
     max_acceleration_m_per_s2: float
     service_deceleration_m_per_s2: float
     auxiliary_power_w: float
+
+    @cached_property
+    def least_brake_n(self) -> float:
+        """The least service braking effort of the table [N] (the envelope's test of a grade no brake holds)."""
+        return float(np.min(self.brake))
 
     def lookup(self, table: np.ndarray, v: np.ndarray | float) -> np.ndarray:
         """Interpolate one of the effort tables at speeds ``v`` [m/s]."""

@@ -34,6 +34,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Sequence
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -52,8 +53,8 @@ def _params(cap: Capability) -> tuple[float, int, float, float, float, float]:
 
 
 def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: Capability,
-             coast_ratio: float = 0.0, stations: Sequence[tuple[str, float]] = ()
-             ) -> tuple[np.ndarray, list[tuple[int, float, float]]]:
+             coast_ratio: float = 0.0, stations: Sequence[tuple[str, float]] = (), *,
+             kernels: SimpleNamespace | None = None) -> tuple[np.ndarray, list[tuple[int, float, float]]]:
     """Braking envelope [m/s] at each node, integrated backwards from the last node (a stop).
 
     Returns the envelope and the points where a braking curve leaves its cap or coasting gives way to
@@ -75,6 +76,9 @@ def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: 
         the node's cap [-].
     stations : sequence of (str, float)
         Name and position [m] of every station (error messages).
+    kernels : types.SimpleNamespace, optional
+        The kernels to run (:func:`ipeep.tpc.jit.kernels`; a run passes the ones it uses throughout); default
+        those of the policy for ``len(nodes)`` nodes.
 
     Returns
     -------
@@ -107,12 +111,12 @@ def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: 
     Sec. A.2 and figure A-7 (segments CF and BE computed "backwards") [1]_; Heun's method [2]_.
     """
     n = len(nodes)
-    k = jit.kernels(n)
+    k = kernels or jit.kernels(n)
     inv, last, a, b, c, inv_m = _params(cap)
     s, caps, g, brake = jit.inputs(k, nodes, node_caps, forces, cap.brake)
     env, start_x, start_v = jit.outputs(k, n, 3)
     (start_i,) = jit.outputs(k, n, 1, integer=True)
-    fb_min = float(np.min(cap.brake)) + a
+    fb_min = cap.least_brake_n + a
     count = k.envelope_kernel(s, caps, g, brake, inv, last, a, b, c, inv_m, cap.service_deceleration_m_per_s2,
                               fb_min, float(coast_ratio), env, start_i, start_x, start_v)
     if count < 0:
@@ -126,7 +130,7 @@ def envelope(nodes: np.ndarray, node_caps: np.ndarray, forces: np.ndarray, cap: 
 
 
 def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
-                        starts: list[tuple[int, float, float]]
+                        starts: list[tuple[int, float, float]], *, kernels: SimpleNamespace | None = None
                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Add the points where braking curves leave their caps or coasting ends (from :func:`envelope`) as nodes.
 
@@ -144,6 +148,8 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
         Grade plus curve resistance at the nodes [N].
     starts : list of (int, float, float)
         The braking starts of :func:`envelope`.
+    kernels : types.SimpleNamespace, optional
+        As :func:`envelope` takes them.
 
     Returns
     -------
@@ -159,7 +165,7 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
     keep = (pos > nodes[idx - 1] + EPS) & (pos < nodes[idx] - EPS)
     idx, pos, at = idx[keep], pos[keep], at[keep]
     fat = np.interp(pos, nodes, forces)
-    k = jit.kernels(0)
+    k = kernels or jit.kernels(0)
     if not k.compiled:  # the kernel's numpy twin (a copy either way): one insertion into the stacked columns
         merged = np.insert(np.stack((nodes, env, forces, np.arange(len(nodes), dtype=float))), idx,
                            np.stack((pos, at, fat, np.full(len(idx), -1.0))), axis=1)
@@ -173,7 +179,8 @@ def insert_brake_starts(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray,
 
 
 def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capability,
-            stations: Sequence[tuple[str, float]] = ()) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            stations: Sequence[tuple[str, float]] = (), *, kernels: SimpleNamespace | None = None
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Forward pass at full (acceleration-limited) tractive effort, bounded by the envelope.
 
     Parameters
@@ -188,6 +195,8 @@ def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capabil
         Effort and resistance tables.
     stations : sequence of (str, float)
         Name and position [m] of every station (error messages name the milepost and the station).
+    kernels : types.SimpleNamespace, optional
+        As :func:`envelope` takes them.
 
     Returns
     -------
@@ -216,7 +225,7 @@ def forward(nodes: np.ndarray, env: np.ndarray, forces: np.ndarray, cap: Capabil
     Sec. A.2 steps a-f and figures A-6, A-7 [1]_; Heun's method [2]_.
     """
     n = len(nodes)
-    k = jit.kernels(n)
+    k = kernels or jit.kernels(n)
     inv, last, a, b, c, inv_m = _params(cap)
     s, e, g, tractive = jit.inputs(k, nodes, env, forces, cap.tractive)
     out_s, out_v = jit.outputs(k, 2 * n - 1, 2)

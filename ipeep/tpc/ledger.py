@@ -54,13 +54,15 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 
 from ipeep.errors import InputError
 from ipeep.model.trainset import PropulsionType, Trainset
-from ipeep.tpc import jit, kernels
+from ipeep.tpc import jit
+from ipeep.tpc import kernels as kernel_defs
 from ipeep.tpc.capability import SPEED_TABLE_STEP_M_PER_S, Capability, efficiency
 from ipeep.tpc.profile import milepost, place
 from ipeep.tpc.supply import DEFAULT_POWER_FACTOR, Supply, complex_power
@@ -91,7 +93,8 @@ class Steps:
 
 def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray,
            curve_n: np.ndarray, pe_reduction_j: float, dwell_s: float,
-           stations: Sequence[tuple[str, float]] = (), supply: Supply | None = None) -> Steps:
+           stations: Sequence[tuple[str, float]] = (), supply: Supply | None = None, *,
+           kernels: SimpleNamespace | None = None) -> Steps:
     """Energy ledger of a trajectory.
 
     Parameters
@@ -113,6 +116,8 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
     supply : Supply, optional
         The line supply along the steps (receptivity, ac or dc; :func:`ipeep.tpc.supply.line_supply`);
         default a fully receptive dc line.
+    kernels : types.SimpleNamespace, optional
+        The kernels to run (:func:`ipeep.tpc.jit.kernels`); default those of the policy.
 
     Returns
     -------
@@ -129,7 +134,7 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
     """
     prop, brk = trainset.propulsion, trainset.braking
     n = len(s) - 1
-    k = jit.kernels(0)
+    k = kernels or jit.kernels(0)
     dt, vm, acceleration, effort, traction, electric, friction, frac, step_sums, bad = _mechanics(
         k, cap, s, v, grade_n, curve_n, brk.blending == "proportional")
     for j, (table, message) in enumerate(((cap.tractive, "tractive effort cannot hold the speed limit"),
@@ -156,27 +161,27 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
 
     st, fl = step_sums, flow_sums
     terms = {
-        "gross_input": fl[kernels.FLOW_LINE_IN] + aux_w * dwell_s,
-        "regenerated": fl[kernels.FLOW_LINE_OUT],
-        "auxiliaries": aux_w * (st[kernels.STEP_DT] + dwell_s),
-        "power_conditioner_losses_traction": fl[kernels.FLOW_PC_TRACTION],
-        "motor_losses_traction": fl[kernels.FLOW_MOTOR_TRACTION],
-        "gear_losses_traction": fl[kernels.FLOW_GEAR_TRACTION],
-        "power_conditioner_losses_braking": fl[kernels.FLOW_PC_BRAKING],
-        "motor_losses_braking": fl[kernels.FLOW_MOTOR_BRAKING],
-        "gear_losses_braking": fl[kernels.FLOW_GEAR_BRAKING],
-        "dynamic_brake_resistors": fl[kernels.FLOW_RESISTORS],
-        "regeneration_refused": fl[kernels.FLOW_REFUSED],
-        "friction_brakes": fl[kernels.FLOW_FRICTION],
-        "storage_losses": fl[kernels.FLOW_CHARGE_LOSS] + fl[kernels.FLOW_DELIVER_LOSS],
+        "gross_input": fl[kernel_defs.FLOW_LINE_IN] + aux_w * dwell_s,
+        "regenerated": fl[kernel_defs.FLOW_LINE_OUT],
+        "auxiliaries": aux_w * (st[kernel_defs.STEP_DT] + dwell_s),
+        "power_conditioner_losses_traction": fl[kernel_defs.FLOW_PC_TRACTION],
+        "motor_losses_traction": fl[kernel_defs.FLOW_MOTOR_TRACTION],
+        "gear_losses_traction": fl[kernel_defs.FLOW_GEAR_TRACTION],
+        "power_conditioner_losses_braking": fl[kernel_defs.FLOW_PC_BRAKING],
+        "motor_losses_braking": fl[kernel_defs.FLOW_MOTOR_BRAKING],
+        "gear_losses_braking": fl[kernel_defs.FLOW_GEAR_BRAKING],
+        "dynamic_brake_resistors": fl[kernel_defs.FLOW_RESISTORS],
+        "regeneration_refused": fl[kernel_defs.FLOW_REFUSED],
+        "friction_brakes": fl[kernel_defs.FLOW_FRICTION],
+        "storage_losses": fl[kernel_defs.FLOW_CHARGE_LOSS] + fl[kernel_defs.FLOW_DELIVER_LOSS],
         "storage_energy_reduction": storage[0] - stored_end,
-        "aerodynamic": st[kernels.STEP_AERO],
-        "rolling": st[kernels.STEP_ROLLING],
-        "curvature": st[kernels.STEP_CURVE],
+        "aerodynamic": st[kernel_defs.STEP_AERO],
+        "rolling": st[kernel_defs.STEP_ROLLING],
+        "curvature": st[kernel_defs.STEP_CURVE],
         "potential_energy_reduction": pe_reduction_j,
         "kinetic_energy_reduction": 0.5 * cap.effective_mass_kg * (v[0] ** 2 - v[-1] ** 2),
-        "wheel_traction": st[kernels.STEP_TRACTION],
-        "electric_brake_wheel": fl[kernels.FLOW_ELECTRIC],
+        "wheel_traction": st[kernel_defs.STEP_TRACTION],
+        "electric_brake_wheel": fl[kernel_defs.FLOW_ELECTRIC],
     }
     terms = {key: float(val) for key, val in terms.items()}
     for part in ("power_conditioner_losses", "motor_losses", "gear_losses"):
@@ -197,13 +202,13 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
 
 
 def _blocked_sums(rows: np.ndarray) -> np.ndarray:
-    """Sums of the rows of ``rows`` as the kernels form them: blocks of :data:`ipeep.tpc.kernels.BLOCK` in order,
+    """Sums of the rows of ``rows`` as the kernels form them: blocks of :data:`ipeep.tpc.kernel_defs.BLOCK` in order,
     then the blocks in order (:func:`ipeep.tpc.kernels.flush`), so that both give the same bits."""
     count, n = rows.shape
-    blocks = -(-n // kernels.BLOCK)
-    padded = np.zeros((count, blocks * kernels.BLOCK))
+    blocks = -(-n // kernel_defs.BLOCK)
+    padded = np.zeros((count, blocks * kernel_defs.BLOCK))
     padded[:, :n] = rows
-    return padded.reshape(count, blocks, kernels.BLOCK).cumsum(axis=2)[:, :, -1].cumsum(axis=1)[:, -1]
+    return padded.reshape(count, blocks, kernel_defs.BLOCK).cumsum(axis=2)[:, :, -1].cumsum(axis=1)[:, -1]
 
 
 def _lookup(table: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -230,7 +235,7 @@ def _mechanics(k: Any, cap: Capability, s: np.ndarray, v: np.ndarray, grade_n: n
     n = len(s) - 1
     if k.compiled:
         outs = jit.outputs(k, n, 8)
-        part, sums = jit.outputs(k, kernels.STEP_SUMS, 2)
+        part, sums = jit.outputs(k, kernel_defs.STEP_SUMS, 2)
         (bad,) = jit.outputs(k, 2, 1, integer=True)
         k.steps_kernel(*jit.inputs(k, s, v, grade_n, curve_n, cap.tractive, cap.brake, cap.electric_brake),
                        1.0 / SPEED_TABLE_STEP_M_PER_S, len(cap.speeds) - 2, a, b, c, m_eff, proportional, tol,
@@ -286,7 +291,7 @@ def _flows(k: Any, traction: np.ndarray, electric: np.ndarray, friction: np.ndar
     n = len(dt)
     if k.compiled or storage:
         line, propulsion, drive, motor_in = jit.outputs(k, n, 4)
-        part, sums = jit.outputs(k, kernels.FLOW_SUMS, 2)
+        part, sums = jit.outputs(k, kernel_defs.FLOW_SUMS, 2)
         electric, friction, traction_in, dt_in, *rest = jit.inputs(k, electric, friction, traction, dt, *etas,
                                                                   receptivity)
         end = k.flows_kernel(traction_in, electric, friction, dt_in, *rest, aux_w, regenerative, resistors_fitted,
@@ -339,7 +344,7 @@ def _complex(k: Any, trainset: Trainset, cap: Capability, dt: np.ndarray, line: 
     ac = supply.ac
     pf = trainset.propulsion.power_factor or DEFAULT_POWER_FACTOR
     if k.compiled:
-        part, sums = jit.outputs(k, kernels.POWER_SUMS, 2)
+        part, sums = jit.outputs(k, kernel_defs.POWER_SUMS, 2)
         peak_va = k.power_kernel(*jit.inputs(k, dt, line, propulsion, ac), math.tan(math.acos(pf)), q_aux, part,
                                  sums)
         reactive_s, apparent_s, active_s = (float(x) for x in sums)

@@ -468,9 +468,10 @@ class _Setup:
     def run(self, coast_ratio: float, cruise_m_per_s: float) -> Run:
         node_caps = np.minimum(self.node_caps, cruise_m_per_s) if math.isfinite(cruise_m_per_s) else self.node_caps
         forces = self.forces
-        env, starts = envelope(self.nodes, node_caps, forces, self.cap, coast_ratio, self.station_places)
-        nodes, env, forces, origin = insert_brake_starts(self.nodes, env, forces, starts)
-        s, v, source = forward(nodes, env, forces, self.cap, self.station_places)
+        k = jit.kernels(2 * len(self.nodes))  # one set for the whole run (both passes count towards ``auto``)
+        env, starts = envelope(self.nodes, node_caps, forces, self.cap, coast_ratio, self.station_places, kernels=k)
+        nodes, env, forces, origin = insert_brake_starts(self.nodes, env, forces, starts, kernels=k)
+        s, v, source = forward(nodes, env, forces, self.cap, self.station_places, kernels=k)
         still = np.nonzero(v[:-1] + v[1:] <= 0.0)[0]
         if still.size:  # a step the train would cover at zero speed (no finite time): refuse, naming it
             i = int(still[0])
@@ -482,18 +483,19 @@ class _Setup:
         added = at < 0
         if added.any():
             grade_n[added], curve_n[added] = self.profile_forces(s[added])
-        return self._result(s, v, grade_n, curve_n, coast_ratio, cruise_m_per_s)
+        return self._result(k, s, v, grade_n, curve_n, coast_ratio, cruise_m_per_s)
 
-    def _result(self, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray, curve_n: np.ndarray, coast_ratio: float,
-                cruise: float) -> Run:
+    def _result(self, k: Any, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray, curve_n: np.ndarray,
+                coast_ratio: float, cruise: float) -> Run:
         ts, cap, corridor = self.trainset, self.cap, self.corridor
         length = cap.length_m
         intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
         dwell = float(sum(st.dwell for st in intermediate))
         supply = (line_supply(corridor, s, intermediate, self.route.sections)
                   if ts.propulsion.type is PropulsionType.ELECTRIC else None)
-        steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply)
-        traj, stations = self._trajectory(s, v, steps)
+        steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply,
+                       kernels=k)
+        traj, stations = self._trajectory(k, s, v, steps)
         run_time = float(traj.time_s[-1])
         energy = to_kwh(steps.terms)
         residual = energy.pop("residual")
@@ -542,7 +544,8 @@ class _Setup:
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
                    assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
 
-    def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
+    def _trajectory(self, k: Any, s: np.ndarray, v: np.ndarray, steps: Any
+                    ) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""
         n = len(s)
         dwell_at = np.zeros(n)
@@ -552,7 +555,6 @@ class _Setup:
             if st is not None:
                 dwell_at[i] = st.dwell
         aux = float(self.cap.auxiliary_power_w)
-        k = jit.kernels(0)
         if k.compiled:
             columns = jit.outputs(k, n + int(np.count_nonzero(dwell_at)), 7)
             k.trajectory_kernel(s, v, steps.dt, steps.line_energy, steps.acceleration, steps.effort, dwell_at, aux,
