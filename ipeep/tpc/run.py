@@ -435,6 +435,9 @@ class _Setup:
         self.pe_reduction_j = potential_energy_reduction(self.cap.mass_kg, float(mean_h[0]), float(mean_h[1]))
         index = np.searchsorted(self.nodes, route.stop_positions)
         self.stop_index = {int(i): st for i, st in zip(index, stops, strict=True)}
+        self.intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
+        self.dwell_s = float(sum(st.dwell for st in self.intermediate))
+        self._assumptions: dict[bool, list[str]] = {}
         node_caps = np.minimum(np.concatenate((self.caps[:1], self.caps)), np.concatenate((self.caps, self.caps[-1:])))
         node_caps[index] = 0.0
         self.node_caps = node_caps
@@ -455,6 +458,16 @@ class _Setup:
         }
         self.stop_places = {round(st.position, 6): st for st in self.stop_index.values()}
         self.passed_at = np.array([st.position for st in self.passed], dtype=float)
+
+    def assumptions(self, refused: bool) -> list[str]:
+        """The supply defaults of a run of this setup (:func:`ipeep.tpc.supply.assumptions`), which depend on the
+        run only through whether the line refused regenerated energy; worked out once for each (a new list each
+        call)."""
+        said = self._assumptions.get(refused)
+        if said is None:
+            said = self._assumptions[refused] = assumptions(self.trainset, self.corridor, self.start_m, self.end_m,
+                                                            1.0 if refused else 0.0)
+        return list(said)
 
     def profile_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
@@ -489,8 +502,7 @@ class _Setup:
                 coast_ratio: float, cruise: float) -> Run:
         ts, cap, corridor = self.trainset, self.cap, self.corridor
         length = cap.length_m
-        intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
-        dwell = float(sum(st.dwell for st in intermediate))
+        intermediate, dwell = self.intermediate, self.dwell_s
         supply = (line_supply(corridor, s, intermediate, self.route.sections)
                   if ts.propulsion.type is PropulsionType.ELECTRIC else None)
         steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply,
@@ -542,7 +554,7 @@ class _Setup:
         curves = LevelCurves(cap, float(v.max()))
         return Run(summary=summary, energy=energy, intensity=intensity, trajectory=traj, stations=stations,
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
-                   assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
+                   assumptions=self.assumptions(steps.terms["regeneration_refused"] > 0))
 
     def _trajectory(self, k: Any, s: np.ndarray, v: np.ndarray, steps: Any
                     ) -> tuple[Trajectory, list[dict[str, Any]]]:
