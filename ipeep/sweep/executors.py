@@ -154,9 +154,14 @@ def _serve(conn: Any) -> None:
             answer = (seq, False, exc)
         try:
             conn.send(answer)
+        except OSError:  # the parent is gone
+            return
         except Exception as exc:  # an unpicklable result or exception: say what it was
-            conn.send((seq, False, PoolError(f"a chunk's result could not be sent back: {type(exc).__name__}: "
-                                             f"{exc}")))
+            try:
+                conn.send((seq, False, PoolError(f"a chunk's result could not be sent back: "
+                                                 f"{type(exc).__name__}: {exc}")))
+            except OSError:
+                return
 
 
 @dataclass
@@ -240,8 +245,12 @@ class PoolExecutor(Executor):
     def map_unordered(self, fn: ChunkFunction, context: Any, chunks: Iterable[list[Any]]) -> Iterator[list[dict]]:
         from multiprocessing.connection import wait
 
-        pool = self._start()
         todo = iter(chunks)
+        first = next(todo, None)
+        if first is None:  # nothing to run: no worker is started for it
+            return
+        todo = itertools.chain([first], todo)
+        pool = self._start()
         shipped = Shipped.of(context)
         light = Shipped(shipped.token, b"")
         mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)

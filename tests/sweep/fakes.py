@@ -82,7 +82,8 @@ def stamped_run(inputs: CaseInputs) -> dict:
 
 def chunk_echo(context: object, chunk: list) -> list:
     """A chunk function: each item with the worker's process id, after ``item["sleep"]`` seconds; an item with
-    ``"raise"`` raises an InputError naming it, one with ``"exit"`` ends the worker process at once."""
+    ``"raise"`` raises an InputError naming it, one with ``"exit"`` ends the worker process at once, one with
+    ``"unpicklable"`` answers with a function (which cannot be sent back)."""
     out = []
     for item in chunk:
         time.sleep(item.get("sleep", 0.0))
@@ -90,5 +91,8 @@ def chunk_echo(context: object, chunk: list) -> list:
             raise InputError(f"refused {item['raise']}", field="case")
         if "exit" in item:
             os._exit(3)
+        if "unpicklable" in item:
+            out.append({"call": lambda: None})
+            continue
         out.append({**item, "pid": os.getpid(), "context": context})
     return out

@@ -269,3 +269,13 @@ def test_closing_the_pool_stops_workers_that_still_hold_chunks():
     processes = [w.process for w in pool._pool]
     pool.close(timeout_s=5.0)
     assert processes and not any(p.is_alive() for p in processes)
+
+
+def test_an_unpicklable_result_is_reported_and_nothing_starts_for_no_chunks():
+    from ipeep.sweep.executors import PoolError
+
+    with PoolExecutor(1) as pool:
+        assert list(pool.map_unordered(chunk_echo, None, [])) == [] and pool._pool == []
+        with pytest.raises(PoolError, match="could not be sent back"):
+            list(pool.map_unordered(chunk_echo, None, [[{"n": 1, "unpicklable": True}]]))
+        assert [r["n"] for c in pool.map_unordered(chunk_echo, None, [[{"n": 2}]]) for r in c] == [2]
