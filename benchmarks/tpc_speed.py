@@ -5,8 +5,11 @@
    of one train on one route reuse its setup (grid, profile forces, capability tables, curve speeds:
    :func:`ipeep.tpc.run.simulate` caches them); the first run of new train and route objects builds it, and that
    figure is printed too (copies of the models each run).
-2. The cost of a run split into a fixed part and a per-node part: a least-squares line through the run time of
-   the bundled NEC trip at steps 0.25 ... 4 s (more nodes, same route), for repeated runs and for new objects.
+2. The cost of a run split into a fixed part and a per-node part, for repeated runs, for new objects and in pure
+   Python: the fixed part is a run of the same train between two stops 3 km apart (a few dozen nodes); the
+   per-node part is the rest of the bundled NEC trip's time at steps 4 ... 0.25 s (more nodes, same route) over
+   its nodes. (A straight line through the NEC times alone does not give the fixed part: the cost per node grows
+   with the arrays' size, as they outgrow the caches.)
 3. ALTRIOS 1.1.0 (NREL, Rust core) on a synthetic 100-mile route (five speed limits, a 1 % grade over 10 km,
    one curve) with the same train on both sides: ALTRIOS's default diesel consist (two ``Locomotive.default()``
    and eight ``Intermodal_Empty`` cars), whose masses, Strap resistance, wheel power, traction force limit and
@@ -27,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -34,13 +38,11 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 from ipeep.curves import curve_restrictions
 from ipeep.data import path
 from ipeep.io.loader import load, parse
 from ipeep.tpc import jit
-from ipeep.tpc.run import simulate
+from ipeep.tpc.run import DEFAULT_STEP_S, simulate
 
 LENGTH_M = 160934.4
 LIMITS = [(0.0, 5000.0, 20.0), (5000.0, 80000.0, 40.0), (80000.0, 90000.0, 25.0), (90000.0, 155934.4, 40.0),
@@ -109,6 +111,18 @@ def peer_route() -> dict:
             "headings": [[0.0, 0.0], [CURVE[0], 0.0], [CURVE[1], CURVE[2]], [LENGTH_M, CURVE[2]]]}
 
 
+def best_ms(fn, repeats: int) -> tuple[float, object]:
+    """Least CPU time [ms] of ``repeats`` calls of ``fn`` (after a warm-up) and its last result: on a machine
+    whose speed drifts with other work the least time is the one closest to the work itself."""
+    fn()
+    times, out = [], None
+    for _ in range(repeats):
+        t0 = time.process_time()
+        out = fn()
+        times.append(time.process_time() - t0)
+    return min(times) * 1e3, out
+
+
 def median_ms(fn, repeats: int) -> tuple[float, object]:
     """Median [ms] of the CPU time of ``fn`` (this process's; on a machine shared with other work the wall time
     also counts the time the process waits for a core) and its last result."""
@@ -143,26 +157,40 @@ def nec(repeats: int) -> None:
     same = same and fresh.summary == results["eager"].summary and fresh.energy == results["eager"].energy
     print(f"   compiled, pure and new-object runs identical: {same}")
 
-    print("2. Fixed and per-node cost (NEC trip at steps 0.25-4 s; least squares t = fixed + per_node x nodes)")
+    print("2. Fixed and per-node cost: the fixed part is a run of the same train between two stops 3 km apart (a "
+          "few dozen nodes, best time); per node, the rest of the NEC trip's time at steps 4 ... 0.25 s over its "
+          "nodes (steps taken in turn, best time of each kept)")
     limits = curve_restrictions(train, corridor)
+    short = parse({"kind": "corridor", "name": "two stops 3 km apart", "max_speed": "40 m/s",
+                   "stations": [{"name": "A", "position": "0 m"}, {"name": "B", "position": "3000 m"}],
+                   "electrification": [{"start": "0 m", "end": "3000 m", "voltage": "11 kV",
+                                        "frequency": "25 Hz"}]})
+    steps = (4.0, 2.0, 1.0, 0.5, 0.25)
     for policy, new_objects in (("eager", False), ("eager", True), ("off", False)):
         os.environ["IPEEP_JIT"] = policy
-        nodes, times = [], []
-        for step in (4.0, 2.0, 1.0, 0.5, 0.25):
-            if new_objects:
-                def once(s=step):
-                    return simulate(train.model_copy(), corridor.model_copy(), restrictions=limits, step_s=s)
-            else:
-                def once(s=step):
-                    return simulate(train, corridor, restrictions=limits, step_s=s)
-            ms, run = median_ms(once, max(3, repeats // 3))
-            nodes.append(run.summary["nodes"])
-            times.append(ms)
-        per_node, fixed = np.polyfit(nodes, times, 1)
+
+        def once(route, step: float, new: bool = new_objects):
+            if new:
+                return simulate(train.model_copy(), route.model_copy(), restrictions=limits if route is corridor
+                                else None, step_s=step)
+            return simulate(train, route, restrictions=limits if route is corridor else None, step_s=step)
+
+        fixed, short_run = best_ms(lambda: once(short, DEFAULT_STEP_S), 10 * repeats)  # its own loop: warm caches
+        fixed /= 1e3
+        nodes = [once(corridor, step).summary["nodes"] for step in steps]  # warm-up
+        best = [math.inf] * len(steps)
+        for _ in range(max(5, repeats // 2)):  # round robin: a drift of the machine's speed meets every step alike
+            for i, step in enumerate(steps):
+                t0 = time.process_time()
+                once(corridor, step)
+                best[i] = min(best[i], time.process_time() - t0)
+        per_node = [(t - fixed) / n for t, n in zip(best, nodes, strict=True)]
         label = ("compiled" if policy == "eager" else "pure Python") + (", new objects" if new_objects else "")
-        share = fixed / (fixed + per_node * nodes[1])
-        print(f"   {label:25s} fixed {fixed:6.2f} ms + {per_node * 1e6:7.1f} ns per node "
-              f"(at the default step the fixed part is {100 * share:.0f} % of a run)")
+        share = fixed / best[steps.index(DEFAULT_STEP_S)]
+        print(f"   {label:25s} fixed {1e3 * fixed:5.2f} ms ({short_run.summary['nodes']} nodes) + per node "
+              + " / ".join(f"{1e9 * x:.0f}" for x in per_node)
+              + f" ns at {' / '.join(f'{x:g}' for x in steps)} s ({', '.join(str(n) for n in nodes)} nodes): "
+              f"at the default step the fixed part is {100 * share:.0f} % of a run")
     os.environ["IPEEP_JIT"] = "eager"
 
 
