@@ -574,6 +574,205 @@ def next_scale(xp: Any, iteration: int, previous: tuple, scale: tuple, new: tupl
     return tuple(out)
 
 
+def flange_trials(c: Constants) -> dict:
+    """The flanging configurations in the order a single problem tries them, with each one's terms.
+
+    A problem tries its previous step's configuration first, then the others in :data:`FLANGE_ORDER`. Each trial
+    carries the flange terms of (C-6), (C-7) that :func:`solve_wheelsets` adds (:math:`K_r` on each flanging
+    wheelset's lateral stiffness, :math:`c K_r \\sigma` on its right-hand side) and the bounds of
+    :func:`consistent`, computed once per truck with the same operations.
+
+    Parameters
+    ----------
+    c : Constants
+        The truck's constants (floats).
+
+    Returns
+    -------
+    dict
+        ``{first: (trial, ...)}``, each trial ``(config1, config2, K_r1, K_r2, load1, load2, lo1, hi1, lo2, hi2)``
+        [-, -, N/m, N/m, N, N, m, m, m, m].
+
+    References
+    ----------
+    Report sec. 2.5 and eqs. (C-6), (C-7) (flange contact beyond the clearance).
+    """
+    tol = 1e-12 + 1e-9 * c.sigma
+    lo = (-math.inf, -c.sigma - tol, c.sigma - tol)
+    hi = (-c.sigma + tol, c.sigma + tol, math.inf)
+    terms = {(k1, k2): (k1, k2, c.kr * (k1 != 0), c.kr * (k2 != 0), k1 * c.flange_load, k2 * c.flange_load,
+                        lo[k1 + 1], hi[k1 + 1], lo[k2 + 1], hi[k2 + 1]) for k1, k2 in FLANGE_ORDER}
+    return {first: (terms[first], *(terms[k] for k in FLANGE_ORDER if k != first)) for first in FLANGE_ORDER}
+
+
+def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iterations: int) -> tuple:
+    """The adhesion iteration of one problem on Python floats: the steps of a batch, unrolled.
+
+    Each step is :func:`creep_sums`, :func:`wheelset_equations`, :func:`solve_wheelsets` and :func:`consistent`
+    over the flanging configurations (:func:`flange_trials`; the first consistent one is kept), :func:`creepages`,
+    :func:`adhesion_scale`, :func:`settled` and :func:`next_scale`, written out on local floats with the same
+    IEEE operations in the same order (and Python's ``min``/``max`` semantics), so that one problem solved here and
+    the same problem in a batch on numpy columns agree bit for bit (the test suite checks it); one step costs a
+    few hundred float operations and no function call. Creep coefficients are scaled until
+
+    .. math:: \\sqrt{F_x^2 + F_y^2} \\le \\mu N \\ \\text{(each wheel)}, \\qquad
+              \\left|\\sum F_y + (N_o - N_i)\\lambda + W\\lambda x_a / a_1\\right| \\le \\mu W \\ \\text{(each axle)}.
+
+    Parameters
+    ----------
+    c : Constants
+        The truck's constants (floats).
+    p : Problem
+        The problem (floats).
+    mode : {"both", "axle", "wheel"}
+        The adhesion limit (:func:`adhesion_scale`).
+    trials : dict
+        :func:`flange_trials` of ``c``.
+    max_iterations : int
+        Bound on the adhesion steps.
+
+    Returns
+    -------
+    tuple
+        ``(iterations, w, scale, config, unsettled)``: the steps taken, the wheelset displacements
+        ``(x_a1, psi_a1, x_a2, psi_a2)`` [m, rad], the creep scale factors of the solution [-] and its flanging
+        configuration; ``config`` is None when no configuration is consistent, and ``unsettled`` the factors the
+        last step asks for when the iteration did not settle in ``max_iterations`` steps (else None).
+
+    References
+    ----------
+    Report sec. 2.5 and eqs. (C-4)-(C-7); Kalker (1967) (Coulomb's limit per wheel); Golub & Van Loan (2013),
+    secs. 3.2.10 and 3.5.3; Aitken (1926).
+    """
+    f11_0, f11_1, f11_2, f11_3 = p.f11
+    f22_0, f22_1, f22_2, f22_3 = p.f22
+    cap0, cap1, cap2, cap3 = p.wheel_capacity
+    axle_cap1, axle_cap2 = p.axle_capacity
+    transfer1, transfer2 = p.transfer
+    stiff1, stiff2 = p.stiffness_load
+    diag0, diag1, diag2, diag3 = p.diagonal
+    rhs0, rhs1, rhs2, rhs3 = p.reduced_rhs
+    curv, rolling = p.creep_curvature, c.a1 * p.curvature
+    k = c.condensed
+    k01, k10, k23, k32 = k[0][1], k[1][0], k[2][3], k[3][2]
+    yaw, lam, wheel_radius, a1 = c.yaw_creep, c.lam, c.r0, c.a1
+    u00, u01, u10, u11, v00, v01, v10, v11 = c.coupling
+    wheel, axle = mode != "axle", mode != "wheel"
+    tolerance, inf, nan, sqrt = ADHESION_TOLERANCE, math.inf, math.nan, math.sqrt
+    s0 = s1 = s2 = s3 = p0 = p1 = p2 = p3 = 1.0
+    first = (0, 0)
+    iteration = 0
+    while True:
+        iteration += 1
+        # creep_sums, wheelset_equations
+        s11_1, s22_1 = f11_0 * s0 + f11_1 * s1, f22_0 * s0 + f22_1 * s1
+        s11_2, s22_2 = f11_2 * s2 + f11_3 * s3, f22_2 * s2 + f22_3 * s3
+        e_a01, e_a10 = k01 + s22_1, k10 + yaw * s11_1
+        e_d01, e_d10 = k23 + s22_2, k32 + yaw * s11_2
+        e_b1, e_b3 = rhs1 + s11_1 * curv, rhs3 + s11_2 * curv
+        # solve_wheelsets and consistent, configuration by configuration
+        for trial in trials[first]:
+            config1, config2, kr1, kr2, load1, load2, lo1, hi1, lo2, hi2 = trial
+            a00, d00, b0, b2 = diag0 + kr1, diag2 + kr2, rhs0 + load1, rhs2 + load2
+            a01, a10, a11, d01, d10, d11, b1, b3 = e_a01, e_a10, diag1, e_d01, e_d10, diag3, e_b1, e_b3
+            try:
+                det_a = a00 * a11 - a01 * a10
+                x00, x01 = (a11 * u00 - a01 * u10) / det_a, (a11 * u01 - a01 * u11) / det_a
+                x10, x11 = (a00 * u10 - a10 * u00) / det_a, (a00 * u11 - a10 * u01) / det_a
+                e00, e01 = d00 - (v00 * x00 + v01 * x10), d01 - (v00 * x01 + v01 * x11)
+                e10, e11 = d10 - (v10 * x00 + v11 * x10), d11 - (v10 * x01 + v11 * x11)
+                det_e = e00 * e11 - e01 * e10
+                y0, y1 = (a11 * b0 - a01 * b1) / det_a, (a00 * b1 - a10 * b0) / det_a
+                h0, h1 = b2 - (v00 * y0 + v01 * y1), b3 - (v10 * y0 + v11 * y1)
+                x2, psi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
+                x1, psi1 = y0 - (x00 * x2 + x01 * psi2), y1 - (x10 * x2 + x11 * psi2)
+                q0 = b0 - (a00 * x1 + a01 * psi1 + u00 * x2 + u01 * psi2)
+                q1 = b1 - (a10 * x1 + a11 * psi1 + u10 * x2 + u11 * psi2)
+                q2 = b2 - (v00 * x1 + v01 * psi1 + d00 * x2 + d01 * psi2)
+                q3 = b3 - (v10 * x1 + v11 * psi1 + d10 * x2 + d11 * psi2)
+                y0, y1 = (a11 * q0 - a01 * q1) / det_a, (a00 * q1 - a10 * q0) / det_a
+                h0, h1 = q2 - (v00 * y0 + v01 * y1), q3 - (v10 * y0 + v11 * y1)
+                dx2, dpsi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
+                dx1, dpsi1 = y0 - (x00 * dx2 + x01 * dpsi2), y1 - (x10 * dx2 + x11 * dpsi2)
+            except ZeroDivisionError:  # singular equations: not a solution
+                continue
+            x1, psi1, x2, psi2 = x1 + dx1, psi1 + dpsi1, x2 + dx2, psi2 + dpsi2
+            if (lo1 <= x1 <= hi1 and abs(x1) < inf and lo2 <= x2 <= hi2 and abs(x2) < inf):
+                first = (config1, config2)
+                break
+        else:
+            return iteration, None, (s0, s1, s2, s3), None, None
+        # creepages, adhesion_scale
+        front = lam * x1 / wheel_radius - rolling
+        rear = lam * x2 / wheel_radius - rolling
+        n0 = n1 = n2 = n3 = 1.0
+        fy0, fy1, fy2, fy3 = f22_0 * psi1, f22_1 * psi1, f22_2 * psi2, f22_3 * psi2
+        if wheel:
+            fx = f11_0 * -front
+            demand = sqrt(fx * fx + fy0 * fy0)
+            if demand > cap0:
+                n0 = cap0 / demand
+            fx = f11_1 * front
+            demand = sqrt(fx * fx + fy1 * fy1)
+            if demand > cap1:
+                n1 = cap1 / demand
+            fx = f11_2 * -rear
+            demand = sqrt(fx * fx + fy2 * fy2)
+            if demand > cap2:
+                n2 = cap2 / demand
+            fx = f11_3 * rear
+            demand = sqrt(fx * fx + fy3 * fy3)
+            if demand > cap3:
+                n3 = cap3 / demand
+        if axle:
+            creep = fy0 + fy1
+            grav = transfer1 * lam + stiff1 * lam * x1 / a1
+            room = 1.0
+            if abs(creep + grav) > axle_cap1 and creep != 0.0:
+                room = (axle_cap1 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
+                if 0.0 > room:
+                    room = 0.0
+                if 1.0 < room:
+                    room = 1.0
+            if room < n0:
+                n0 = room
+            if room < n1:
+                n1 = room
+            creep = fy2 + fy3
+            grav = transfer2 * lam + stiff2 * lam * x2 / a1
+            room = 1.0
+            if abs(creep + grav) > axle_cap2 and creep != 0.0:
+                room = (axle_cap2 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
+                if 0.0 > room:
+                    room = 0.0
+                if 1.0 < room:
+                    room = 1.0
+            if room < n2:
+                n2 = room
+            if room < n3:
+                n3 = room
+        # settled, next_scale
+        if (abs(n0 - s0) <= 1e-12 + tolerance * s0 and abs(n1 - s1) <= 1e-12 + tolerance * s1
+                and abs(n2 - s2) <= 1e-12 + tolerance * s2 and abs(n3 - s3) <= 1e-12 + tolerance * s3):
+            return iteration, (x1, psi1, x2, psi2), (s0, s1, s2, s3), first, None
+        if iteration >= max_iterations:
+            return iteration, (x1, psi1, x2, psi2), (s0, s1, s2, s3), first, (n0, n1, n2, n3)
+        if iteration >= 20:
+            p0, p1, p2, p3, s0, s1, s2, s3 = s0, s1, s2, s3, 0.5 * (s0 + n0), 0.5 * (s1 + n1), 0.5 * (s2 + n2), \
+                0.5 * (s3 + n3)
+        elif iteration % 3:
+            p0, p1, p2, p3, s0, s1, s2, s3 = s0, s1, s2, s3, n0, n1, n2, n3
+        else:
+            out = []
+            for x0_, x1_, x2_ in ((p0, s0, n0), (p1, s1, n1), (p2, s2, n2), (p3, s3, n3)):
+                d1, d2 = x1_ - x0_, x2_ - x1_
+                den = d2 - d1
+                extrapolated = x2_ - (d2 * d2 / den if abs(den) > 1e-14 else nan)
+                out.append(extrapolated if extrapolated >= 0.0 and extrapolated <= 1.0 else x2_)
+            p0, p1, p2, p3 = s0, s1, s2, s3
+            s0, s1, s2, s3 = out
+
+
 def truck_dofs(c: Constants, p: Problem, w: tuple) -> tuple:
     """Truck-frame displacements from the wheelsets', :math:`t = T^{-1} r_t - T^{-1} S_{tw} w`.
 

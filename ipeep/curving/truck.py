@@ -599,8 +599,6 @@ class CurvingBatch:
 
 _NO_CONFIGURATION = ("no flanging configuration is physically consistent (singular truck equations or inconsistent "
                      "contact); check the stiffnesses and the flange clearance")
-_TRIALS = {first: (first, *(k for k in eq.FLANGE_ORDER if k != first)) for first in eq.FLANGE_ORDER}
-"""The flanging configurations in the order a problem tries them, after its previous step's."""
 SCALAR_BATCH_SIZE = 24
 """Batches up to this many problems are solved one problem at a time on floats (:meth:`TruckModel.solve`'s path),
 larger ones on numpy columns: both execute the formulas of :mod:`ipeep.curving.equilibrium` and agree bit for
@@ -750,9 +748,9 @@ def _iterate_batch(constants: _BatchConstants, p: eq.Problem, adhesion_limit: st
 
 
 def _flanging_batch(constants: _BatchConstants, p: eq.Problem, sums: tuple, first: tuple):
-    """:meth:`TruckModel._flanging_one` for a batch: each problem tries its configuration ``first``, then the others
-    in order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
-    found."""
+    """The flanging search of :func:`ipeep.curving.equilibrium.iterate_one` for a batch: each problem tries its
+    configuration ``first``, then the others in order, and keeps the first consistent one. Returns the displacements,
+    configurations and whether one was found."""
     c = constants.constants
     equations = eq.wheelset_equations(c, p, sums)
     w = eq.solve_wheelsets(c, equations, *first)
@@ -802,6 +800,7 @@ class TruckModel:
         patch = self.nominal_patch
         self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,
                                       patch.f22_n, patch.f23_nm, nominal)
+        self._trials = eq.flange_trials(self.constants)
 
     @cached_property
     def constant_row(self) -> list[float]:
@@ -851,33 +850,15 @@ class TruckModel:
             adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale))
 
     def _iterate_one(self, p: eq.Problem, adhesion_limit: str, radius: float, speed: float):
-        """The adhesion iteration of one problem: (iterations, wheelset displacements, scale factors, flanging)."""
-        c = self.constants
-        scale = previous = (1.0, 1.0, 1.0, 1.0)
-        config = (0, 0)
-        for iteration in count(1):
-            w, config = self._flanging_one(p, eq.creep_sums(p, scale), config)
-            creep_x, creep_y = eq.creepages(c, p, *w)
-            new = eq.adhesion_scale(eq.SCALAR, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
-            if eq.settled(new, scale):
-                return iteration, w, scale, config
-            if iteration >= MAX_ADHESION_ITERATIONS:
-                raise ConvergenceError(_unsettled(radius, speed, new))
-            previous, scale = scale, eq.next_scale(eq.SCALAR, iteration, previous, scale, new)
-
-    def _flanging_one(self, p: eq.Problem, sums: tuple, first: tuple[int, int]):
-        """The wheelset displacements of the first consistent flanging configuration: ``first`` (the previous
-        step's), then the others in :data:`~ipeep.curving.equilibrium.FLANGE_ORDER`."""
-        c = self.constants
-        equations = eq.wheelset_equations(c, p, sums)
-        for config in _TRIALS[first]:
-            try:
-                w = eq.solve_wheelsets(c, equations, *config)
-            except ZeroDivisionError:  # singular equations: not a solution
-                continue
-            if eq.consistent(eq.SCALAR, c, w[0], w[2], *config):
-                return w, config
-        raise ConvergenceError(_NO_CONFIGURATION)
+        """The adhesion iteration of one problem (:func:`ipeep.curving.equilibrium.iterate_one`): (iterations,
+        wheelset displacements, scale factors, flanging)."""
+        iterations, w, scale, config, unsettled = eq.iterate_one(self.constants, p, adhesion_limit, self._trials,
+                                                                 MAX_ADHESION_ITERATIONS)
+        if config is None:
+            raise ConvergenceError(_NO_CONFIGURATION)
+        if unsettled is not None:
+            raise ConvergenceError(_unsettled(radius, speed, unsettled))
+        return iterations, w, scale, config
 
     def solve_many(self, radii_m, superelevations_m, speeds_m_per_s, *, wind_pressure_pa: float = 0.0,
                    buff_force_n: float = 0.0, active_roll_rad: float | None = None, yaw_torque_nm: float = 0.0,
