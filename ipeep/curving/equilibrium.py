@@ -30,6 +30,7 @@ Report sec. 2.5 and appendix C, eqs. (C-1)-(C-10); G. H. Golub and C. F. Van Loa
 from __future__ import annotations
 
 import math
+import sys
 from functools import lru_cache
 from types import SimpleNamespace
 from typing import Any, NamedTuple
@@ -243,34 +244,42 @@ def problem(xp: Any, c: Constants, normal: tuple, truck_load: Any, truck_lateral
     Report eqs. (C-1)-(C-9); Kalker (1967) (creep coefficients); Wickens (1965) (gravitational stiffness).
     """
     curvature = 1.0 / radius
-    creep = []
+    f11, f22, f23, capacity = [], [], [], []
     for n in normal:
-        ratio = xp.maximum(n, 0.0) / c.nominal_wheel_load
+        positive = xp.maximum(n, 0.0)
+        ratio = positive / c.nominal_wheel_load
         root = xp.cbrt(ratio)
-        creep.append((c.f11 * (root * root), c.f22 * (root * root), c.f23 * ratio))
-    axle_w = (normal[0] + normal[1], normal[2] + normal[3])
-    transfer = (normal[0] - normal[1], normal[2] - normal[3])
+        square = root * root
+        f11.append(c.f11 * square)
+        f22.append(c.f22 * square)
+        f23.append(c.f23 * ratio)
+        capacity.append(c.mu * positive)
+    n0, n1, n2, n3 = normal
+    axle_w = (n0 + n1, n2 + n3)
+    transfer = (n0 - n1, n2 - n3)
     stiff = axle_w if gravitational_stiffness else (0.0 * axle_w[0], 0.0 * axle_w[1])
-    gravity = (stiff[0] * c.lam / c.a1, -stiff[0] * c.lam * c.a1, stiff[1] * c.lam / c.a1,
-               -stiff[1] * c.lam * c.a1)
+    lam, a1 = c.lam, c.a1
+    gravity = (stiff[0] * lam / a1, -stiff[0] * lam * a1, stiff[1] * lam / a1, -stiff[1] * lam * a1)
     load = c.curvature_load
     d_c, d_w, d_b = c.levers
-    rhs = (-load[0] * curvature + (wheelset_lateral - transfer[0] * c.lam), -load[1] * curvature,
-           -load[2] * curvature + (wheelset_lateral - transfer[1] * c.lam), -load[3] * curvature,
+    rhs = (-load[0] * curvature + (wheelset_lateral - transfer[0] * lam), -load[1] * curvature,
+           -load[2] * curvature + (wheelset_lateral - transfer[1] * lam), -load[3] * curvature,
            -load[4] * curvature + (truck_load + truck_lateral),
            -load[5] * curvature + (-truck_load * c.centre_plate_offset + yaw_torque),
            -load[6] * curvature - 0.5 * (carbody_lateral * d_c + wind * d_w + 2.0 * buff_lateral * d_b))
-    r_t = rhs[4:]
-    g = c.to_wheelsets
-    reduced = tuple(rhs[i] - (g[i][0] * r_t[0] + g[i][1] * r_t[1] + g[i][2] * r_t[2]) for i in range(4))
-    t = c.truck_inverse
-    truck_part = tuple(t[j][0] * r_t[0] + t[j][1] * r_t[1] + t[j][2] * r_t[2] for j in range(3))
+    r4, r5, r6 = rhs[4], rhs[5], rhs[6]
+    g0, g1, g2, g3 = c.to_wheelsets
+    reduced = (rhs[0] - (g0[0] * r4 + g0[1] * r5 + g0[2] * r6), rhs[1] - (g1[0] * r4 + g1[1] * r5 + g1[2] * r6),
+               rhs[2] - (g2[0] * r4 + g2[1] * r5 + g2[2] * r6), rhs[3] - (g3[0] * r4 + g3[1] * r5 + g3[2] * r6))
+    t0, t1, t2 = c.truck_inverse
+    truck_part = (t0[0] * r4 + t0[1] * r5 + t0[2] * r6, t1[0] * r4 + t1[1] * r5 + t1[2] * r6,
+                  t2[0] * r4 + t2[1] * r5 + t2[2] * r6)
+    k = c.condensed
     return Problem(
-        radius=radius, curvature=curvature, normal=tuple(normal), f11=tuple(x[0] for x in creep),
-        f22=tuple(x[1] for x in creep), f23=tuple(x[2] for x in creep),
-        wheel_capacity=tuple(c.mu * xp.maximum(n, 0.0) for n in normal),
-        axle_capacity=(c.mu * axle_w[0], c.mu * axle_w[1]), transfer=transfer, stiffness_load=stiff,
-        gravity_terms=gravity, diagonal=tuple(c.condensed[i][i] + gravity[i] for i in range(4)),
+        radius=radius, curvature=curvature, normal=tuple(normal), f11=tuple(f11), f22=tuple(f22), f23=tuple(f23),
+        wheel_capacity=tuple(capacity), axle_capacity=(c.mu * axle_w[0], c.mu * axle_w[1]), transfer=transfer,
+        stiffness_load=stiff, gravity_terms=gravity,
+        diagonal=(k[0][0] + gravity[0], k[1][1] + gravity[1], k[2][2] + gravity[2], k[3][3] + gravity[3]),
         creep_curvature=-c.a1 * c.a1 * curvature, rhs=rhs, reduced_rhs=reduced, truck_part=truck_part)
 
 
@@ -590,17 +599,19 @@ def flange_trials(c: Constants) -> dict:
     Returns
     -------
     dict
-        ``{first: (trial, ...)}``, each trial ``(config1, config2, K_r1, K_r2, load1, load2, lo1, hi1, lo2, hi2)``
-        [-, -, N/m, N/m, N, N, m, m, m, m].
+        ``{first: (trial, ...)}``, each trial ``((config1, config2), K_r1, K_r2, load1, load2, lo1, hi1, lo2, hi2)``
+        [-, N/m, N/m, N, N, m, m, m, m]; the bounds of a wheelset on a rail are the largest finite float, so that
+        ``lo <= x <= hi`` also checks that ``x`` is finite, as :func:`consistent` does.
 
     References
     ----------
     Report sec. 2.5 and eqs. (C-6), (C-7) (flange contact beyond the clearance).
     """
     tol = 1e-12 + 1e-9 * c.sigma
-    lo = (-math.inf, -c.sigma - tol, c.sigma - tol)
-    hi = (-c.sigma + tol, c.sigma + tol, math.inf)
-    terms = {(k1, k2): (k1, k2, c.kr * (k1 != 0), c.kr * (k2 != 0), k1 * c.flange_load, k2 * c.flange_load,
+    big = sys.float_info.max  # x <= big is x < inf: one comparison checks the bound and finiteness
+    lo = (-big, -c.sigma - tol, c.sigma - tol)
+    hi = (-c.sigma + tol, c.sigma + tol, big)
+    terms = {(k1, k2): ((k1, k2), c.kr * (k1 != 0), c.kr * (k2 != 0), k1 * c.flange_load, k2 * c.flange_load,
                         lo[k1 + 1], hi[k1 + 1], lo[k2 + 1], hi[k2 + 1]) for k1, k2 in FLANGE_ORDER}
     return {first: (terms[first], *(terms[k] for k in FLANGE_ORDER if k != first)) for first in FLANGE_ORDER}
 
@@ -658,7 +669,8 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
     yaw, lam, wheel_radius, a1 = c.yaw_creep, c.lam, c.r0, c.a1
     u00, u01, u10, u11, v00, v01, v10, v11 = c.coupling
     wheel, axle = mode != "axle", mode != "wheel"
-    tolerance, inf, nan, sqrt = ADHESION_TOLERANCE, math.inf, math.nan, math.sqrt
+    tolerance, nan, sqrt = ADHESION_TOLERANCE, math.nan, math.sqrt
+    low_cap1, low_cap2 = -axle_cap1, -axle_cap2
     s0 = s1 = s2 = s3 = p0 = p1 = p2 = p3 = 1.0
     first = (0, 0)
     iteration = 0
@@ -667,38 +679,38 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
         # creep_sums, wheelset_equations
         s11_1, s22_1 = f11_0 * s0 + f11_1 * s1, f22_0 * s0 + f22_1 * s1
         s11_2, s22_2 = f11_2 * s2 + f11_3 * s3, f22_2 * s2 + f22_3 * s3
-        e_a01, e_a10 = k01 + s22_1, k10 + yaw * s11_1
-        e_d01, e_d10 = k23 + s22_2, k32 + yaw * s11_2
-        e_b1, e_b3 = rhs1 + s11_1 * curv, rhs3 + s11_2 * curv
-        # solve_wheelsets and consistent, configuration by configuration
-        for trial in trials[first]:
-            config1, config2, kr1, kr2, load1, load2, lo1, hi1, lo2, hi2 = trial
+        a01, a10, d01, d10 = k01 + s22_1, k10 + yaw * s11_1, k23 + s22_2, k32 + yaw * s11_2
+        b1, b3 = rhs1 + s11_1 * curv, rhs3 + s11_2 * curv
+        # solve_wheelsets and consistent, configuration by configuration (its a11, d11 are diag1, diag3)
+        front_kr = None  # the front block's flange term: x00 .. x11 are kept for the trials that share it
+        for config, kr1, kr2, load1, load2, lo1, hi1, lo2, hi2 in trials[first]:
             a00, d00, b0, b2 = diag0 + kr1, diag2 + kr2, rhs0 + load1, rhs2 + load2
-            a01, a10, a11, d01, d10, d11, b1, b3 = e_a01, e_a10, diag1, e_d01, e_d10, diag3, e_b1, e_b3
             try:
-                det_a = a00 * a11 - a01 * a10
-                x00, x01 = (a11 * u00 - a01 * u10) / det_a, (a11 * u01 - a01 * u11) / det_a
-                x10, x11 = (a00 * u10 - a10 * u00) / det_a, (a00 * u11 - a10 * u01) / det_a
+                if kr1 != front_kr:
+                    det_a = a00 * diag1 - a01 * a10
+                    x00, x01 = (diag1 * u00 - a01 * u10) / det_a, (diag1 * u01 - a01 * u11) / det_a
+                    x10, x11 = (a00 * u10 - a10 * u00) / det_a, (a00 * u11 - a10 * u01) / det_a
+                    front_kr = kr1
                 e00, e01 = d00 - (v00 * x00 + v01 * x10), d01 - (v00 * x01 + v01 * x11)
-                e10, e11 = d10 - (v10 * x00 + v11 * x10), d11 - (v10 * x01 + v11 * x11)
+                e10, e11 = d10 - (v10 * x00 + v11 * x10), diag3 - (v10 * x01 + v11 * x11)
                 det_e = e00 * e11 - e01 * e10
-                y0, y1 = (a11 * b0 - a01 * b1) / det_a, (a00 * b1 - a10 * b0) / det_a
+                y0, y1 = (diag1 * b0 - a01 * b1) / det_a, (a00 * b1 - a10 * b0) / det_a
                 h0, h1 = b2 - (v00 * y0 + v01 * y1), b3 - (v10 * y0 + v11 * y1)
                 x2, psi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
                 x1, psi1 = y0 - (x00 * x2 + x01 * psi2), y1 - (x10 * x2 + x11 * psi2)
                 q0 = b0 - (a00 * x1 + a01 * psi1 + u00 * x2 + u01 * psi2)
-                q1 = b1 - (a10 * x1 + a11 * psi1 + u10 * x2 + u11 * psi2)
+                q1 = b1 - (a10 * x1 + diag1 * psi1 + u10 * x2 + u11 * psi2)
                 q2 = b2 - (v00 * x1 + v01 * psi1 + d00 * x2 + d01 * psi2)
-                q3 = b3 - (v10 * x1 + v11 * psi1 + d10 * x2 + d11 * psi2)
-                y0, y1 = (a11 * q0 - a01 * q1) / det_a, (a00 * q1 - a10 * q0) / det_a
+                q3 = b3 - (v10 * x1 + v11 * psi1 + d10 * x2 + diag3 * psi2)
+                y0, y1 = (diag1 * q0 - a01 * q1) / det_a, (a00 * q1 - a10 * q0) / det_a
                 h0, h1 = q2 - (v00 * y0 + v01 * y1), q3 - (v10 * y0 + v11 * y1)
                 dx2, dpsi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
                 dx1, dpsi1 = y0 - (x00 * dx2 + x01 * dpsi2), y1 - (x10 * dx2 + x11 * dpsi2)
             except ZeroDivisionError:  # singular equations: not a solution
                 continue
             x1, psi1, x2, psi2 = x1 + dx1, psi1 + dpsi1, x2 + dx2, psi2 + dpsi2
-            if (lo1 <= x1 <= hi1 and abs(x1) < inf and lo2 <= x2 <= hi2 and abs(x2) < inf):
-                first = (config1, config2)
+            if lo1 <= x1 <= hi1 and lo2 <= x2 <= hi2:
+                first = config
                 break
         else:
             return iteration, None, (s0, s1, s2, s3), None, None
@@ -708,7 +720,7 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
         n0 = n1 = n2 = n3 = 1.0
         fy0, fy1, fy2, fy3 = f22_0 * psi1, f22_1 * psi1, f22_2 * psi2, f22_3 * psi2
         if wheel:
-            fx = f11_0 * -front
+            fx = f11_0 * front  # the outer wheel's creepage is -front: the same square
             demand = sqrt(fx * fx + fy0 * fy0)
             if demand > cap0:
                 n0 = cap0 / demand
@@ -716,7 +728,7 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
             demand = sqrt(fx * fx + fy1 * fy1)
             if demand > cap1:
                 n1 = cap1 / demand
-            fx = f11_2 * -rear
+            fx = f11_2 * rear
             demand = sqrt(fx * fx + fy2 * fy2)
             if demand > cap2:
                 n2 = cap2 / demand
@@ -728,7 +740,8 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
             creep = fy0 + fy1
             grav = transfer1 * lam + stiff1 * lam * x1 / a1
             room = 1.0
-            if abs(creep + grav) > axle_cap1 and creep != 0.0:
+            total = creep + grav
+            if (total > axle_cap1 or total < low_cap1) and creep != 0.0:  # |total| > mu W
                 room = (axle_cap1 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
                 if 0.0 > room:
                     room = 0.0
@@ -741,7 +754,8 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
             creep = fy2 + fy3
             grav = transfer2 * lam + stiff2 * lam * x2 / a1
             room = 1.0
-            if abs(creep + grav) > axle_cap2 and creep != 0.0:
+            total = creep + grav
+            if (total > axle_cap2 or total < low_cap2) and creep != 0.0:
                 room = (axle_cap2 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
                 if 0.0 > room:
                     room = 0.0
@@ -752,8 +766,9 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
             if room < n3:
                 n3 = room
         # settled, next_scale
-        if (abs(n0 - s0) <= 1e-12 + tolerance * s0 and abs(n1 - s1) <= 1e-12 + tolerance * s1
-                and abs(n2 - s2) <= 1e-12 + tolerance * s2 and abs(n3 - s3) <= 1e-12 + tolerance * s3):
+        t0, t1, t2, t3 = 1e-12 + tolerance * s0, 1e-12 + tolerance * s1, 1e-12 + tolerance * s2, \
+            1e-12 + tolerance * s3  # |n - s| <= t
+        if -t0 <= n0 - s0 <= t0 and -t1 <= n1 - s1 <= t1 and -t2 <= n2 - s2 <= t2 and -t3 <= n3 - s3 <= t3:
             return iteration, (x1, psi1, x2, psi2), (s0, s1, s2, s3), first, None
         if iteration >= max_iterations:
             return iteration, (x1, psi1, x2, psi2), (s0, s1, s2, s3), first, (n0, n1, n2, n3)
@@ -794,9 +809,12 @@ def truck_dofs(c: Constants, p: Problem, w: tuple) -> tuple:
     ----------
     Report eqs. (C-1)-(C-3).
     """
-    f = c.from_wheelsets
-    return tuple(p.truck_part[j] - (f[j][0] * w[0] + f[j][1] * w[1] + f[j][2] * w[2] + f[j][3] * w[3])
-                 for j in range(3))
+    f0, f1, f2 = c.from_wheelsets
+    t0, t1, t2 = p.truck_part
+    w0, w1, w2, w3 = w
+    return (t0 - (f0[0] * w0 + f0[1] * w1 + f0[2] * w2 + f0[3] * w3),
+            t1 - (f1[0] * w0 + f1[1] * w1 + f1[2] * w2 + f1[3] * w3),
+            t2 - (f2[0] * w0 + f2[1] * w1 + f2[2] * w2 + f2[3] * w3))
 
 
 class Outputs(NamedTuple):
@@ -850,45 +868,51 @@ def outputs(xp: Any, c: Constants, p: Problem, w: tuple, scale: tuple, config1: 
     """
     q = (*w, *truck_dofs(c, p, w))
     creep_x, creep_y = creepages(c, p, *w)
-    f11 = tuple(f * s for f, s in zip(p.f11, scale, strict=True))
-    f22 = tuple(f * s for f, s in zip(p.f22, scale, strict=True))
-    gravitational, flange = [], []
-    for axle, x, config in ((0, w[0], config1), (1, w[2], config2)):
-        o, i = 2 * axle, 2 * axle + 1
-        roll = c.lam * x / c.a1
-        share = p.stiffness_load[axle] / (p.normal[o] + p.normal[i])
-        gravitational += [p.normal[o] * (c.lam + share * roll), -p.normal[i] * (c.lam - share * roll)]
-        flange += [xp.where(config > 0, c.kr * (x - c.sigma), 0.0), xp.where(config < 0, c.kr * (x + c.sigma), 0.0)]
+    s0, s1, s2, s3 = scale
+    f11 = (p.f11[0] * s0, p.f11[1] * s1, p.f11[2] * s2, p.f11[3] * s3)
+    f22 = (p.f22[0] * s0, p.f22[1] * s1, p.f22[2] * s2, p.f22[3] * s3)
+    lam, a1, kr, sigma, normal, stiff = c.lam, c.a1, c.kr, c.sigma, p.normal, p.stiffness_load
+    x1, x2, where = w[0], w[2], xp.where
+    roll1, roll2 = lam * x1 / a1, lam * x2 / a1
+    share1, share2 = stiff[0] / (normal[0] + normal[1]), stiff[1] / (normal[2] + normal[3])
+    gravitational = (normal[0] * (lam + share1 * roll1), -normal[1] * (lam - share1 * roll1),
+                     normal[2] * (lam + share2 * roll2), -normal[3] * (lam - share2 * roll2))
+    flange = (where(config1 > 0, kr * (x1 - sigma), 0.0), where(config1 < 0, kr * (x1 + sigma), 0.0),
+              where(config2 > 0, kr * (x2 - sigma), 0.0), where(config2 < 0, kr * (x2 + sigma), 0.0))
     # S q row by row, and the sum of its terms' magnitudes
-    s, zero = c.suspension, 0.0 * p.radius
+    zero, radius = 0.0 * p.radius, p.radius
     spring, size = [], []
-    for row, cols in zip(s, c.rows, strict=True):
+    for row, cols in zip(c.suspension, c.rows, strict=True):
         total = magnitude = zero
         for j in cols:
             term = row[j] * q[j]
             total, magnitude = total + term, magnitude + abs(term)
         spring.append(total)
         size.append(magnitude)
-    suspension_forces = tuple(-(total + load / p.radius) for total, load in zip(spring, c.curvature_load,
-                                                                                 strict=True))
+    load = c.curvature_load
+    suspension_forces = (-(spring[0] + load[0] / radius), -(spring[1] + load[1] / radius),
+                         -(spring[2] + load[2] / radius), -(spring[3] + load[3] / radius),
+                         -(spring[4] + load[4] / radius), -(spring[5] + load[5] / radius),
+                         -(spring[6] + load[6] / radius))
     # the full equations: the wheel/rail terms of each wheelset's two rows, the creep and flange parts of the right
     sums = creep_sums(p, scale)
     yaw, curv, grav = c.yaw_creep, p.creep_curvature, p.gravity_terms
-    extra = ((grav[0] + c.kr * (config1 != 0)) * q[0], sums[1] * q[1], yaw * sums[0] * q[0], grav[1] * q[1],
-             (grav[2] + c.kr * (config2 != 0)) * q[2], sums[3] * q[3], yaw * sums[2] * q[2], grav[3] * q[3])
+    extra = ((grav[0] + kr * (config1 != 0)) * q[0], sums[1] * q[1], yaw * sums[0] * q[0], grav[1] * q[1],
+             (grav[2] + kr * (config2 != 0)) * q[2], sums[3] * q[3], yaw * sums[2] * q[2], grav[3] * q[3])
     rhs = (p.rhs[0] + config1 * c.flange_load, p.rhs[1] + sums[0] * curv, p.rhs[2] + config2 * c.flange_load,
            p.rhs[3] + sums[2] * curv, *p.rhs[4:])
-    residual = zero
+    residual, maximum = zero, xp.maximum
     for i in range(7):
         total, magnitude = spring[i], size[i] + abs(rhs[i]) + 1e-300
         if i < 4:
             total = total + extra[2 * i] + extra[2 * i + 1]
             magnitude = magnitude + abs(extra[2 * i]) + abs(extra[2 * i + 1])
-        residual = xp.maximum(residual, abs(total - rhs[i]) / magnitude)
+        residual = maximum(residual, abs(total - rhs[i]) / magnitude)
     return Outputs(
-        displacements=q, lateral_creep=tuple(f * y for f, y in zip(f22, creep_y, strict=True)),
-        longitudinal_creep=tuple(f * x for f, x in zip(f11, creep_x, strict=True)), flange=tuple(flange),
-        gravitational=tuple(gravitational), f11=f11, f22=f22, suspension_forces=suspension_forces,
+        displacements=q, lateral_creep=(f22[0] * creep_y[0], f22[1] * creep_y[1], f22[2] * creep_y[2],
+                                        f22[3] * creep_y[3]),
+        longitudinal_creep=(f11[0] * creep_x[0], f11[1] * creep_x[1], f11[2] * creep_x[2], f11[3] * creep_x[3]),
+        flange=flange, gravitational=gravitational, f11=f11, f22=f22, suspension_forces=suspension_forces,
         residual=residual)
 
 

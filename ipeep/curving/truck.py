@@ -422,8 +422,8 @@ def body_loads(params: TruckParams, radius_m: float, superelevation_m: float, sp
         axle_normal.append(normal)
         axle_moment.append(moment)
         wheels += [0.5 * normal + moment / (2.0 * p.half_gauge_m), 0.5 * normal - moment / (2.0 * p.half_gauge_m)]
-    return BodyLoads(
-        lateral_acceleration_m_per_s2=a_lat, normal_acceleration_m_per_s2=a_norm,
+    return _built(
+        BodyLoads, lateral_acceleration_m_per_s2=a_lat, normal_acceleration_m_per_s2=a_norm,
         wheelset_lateral_n=p_a, truck_lateral_n=p_t, carbody_lateral_n=p_c, wind_n=f_n, buff_lateral_n=f_bl,
         active_roll_rad=active_roll_rad, carbody_roll_rad=passive_roll + active_roll_rad,
         secondary_deflection_m=deflection, on_lateral_stops=on_stops, carbody_lateral_m=x_b,
@@ -834,12 +834,13 @@ class TruckModel:
         loads = body_loads(self.params, radius, cant, speed, wind_pressure_pa=wind_pressure_pa,
                            buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
         c = self.constants
-        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, *(getattr(loads, name) for name in _LOAD_COLUMNS), radius,
+        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, loads.truck_load, loads.truck_lateral_n,  # _LOAD_COLUMNS
+                       loads.carbody_lateral_n, loads.wind_n, loads.buff_lateral_n, loads.wheelset_lateral_n, radius,
                        yaw_torque_nm, gravitational_stiffness)
         iterations, w, scale, config = self._iterate_one(p, adhesion_limit, radius, speed)
         out = eq.outputs(eq.SCALAR, c, p, w, scale, config[0], config[1])
-        return CurvingResult(
-            radius_m=radius, superelevation_m=cant, speed_m_per_s=speed,
+        return _built(
+            CurvingResult, radius_m=radius, superelevation_m=cant, speed_m_per_s=speed,
             unbalance_m=eq.unbalance(eq.SCALAR, radius, cant, speed, self.params.gauge), leading=self.leading,
             wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, displacements=out.displacements,
             angle_of_attack_rad=(-w[1], -w[3]), flange_contact=config, loads=loads,
@@ -958,8 +959,8 @@ class TruckModel:
                 continue
             row = {name: values[k] for name, values in columns.items()}
             q, config, scale = row["displacements"], row["flange_contact"], row["creep_scale"]
-            out.append(CurvingResult(
-                radius_m=row["radius_m"], superelevation_m=row["superelevation_m"],
+            out.append(_built(
+                CurvingResult, radius_m=row["radius_m"], superelevation_m=row["superelevation_m"],
                 speed_m_per_s=row["speed_m_per_s"], unbalance_m=row["unbalance_m"], leading=self.leading,
                 wind_pressure_pa=wind, buff_force_n=buff, displacements=tuple(q),
                 angle_of_attack_rad=(-q[PSI1], -q[PSI2]), flange_contact=(config[0], config[1]), loads=loads,
@@ -989,6 +990,21 @@ def _stacked(results: list[CurvingResult]) -> CurvingBatch:
         suspension_forces=column("suspension_forces"), residual_relative=column("residual_relative"),
         iterations=column("iterations", int), failure=(None,) * len(results),
         static_wheel_load_n=results[0].static_wheel_load_n)
+
+
+def _built(cls: type, **fields: Any) -> Any:
+    """An instance of the frozen dataclass ``cls`` from all its fields, equal to ``cls(**fields)``.
+
+    The ``__init__`` of a frozen dataclass sets each field with a call of ``object.__setattr__``; for the 27
+    fields of a :class:`CurvingResult` and the 15 of its :class:`BodyLoads` that was a sixth of a single truck
+    solution (issue 17). Here the fields go into the instance's ``__dict__`` at once. Fields missing or unknown
+    raise TypeError, as the constructor would.
+    """
+    if fields.keys() != cls.__dataclass_fields__.keys():
+        raise TypeError(f"{cls.__name__} takes exactly its fields {list(cls.__dataclass_fields__)}, got {list(fields)}")
+    obj = object.__new__(cls)
+    obj.__dict__.update(fields)
+    return obj
 
 
 def _notes(vertical_n, on_stops: bool, scale) -> tuple[str, ...]:

@@ -305,3 +305,28 @@ def test_the_condensed_solution_solves_the_seven_equations(params, stiff):
         want = np.linalg.solve(a, rhs)
         got = np.array(r.displacements)
         assert np.abs(got - want).max() <= (1e-9 if stiff else 1e-12) * np.abs(want).max()
+
+
+def test_results_built_without_the_dataclass_init_equal_the_constructed_ones(params):
+    """Issue 17: a single solution builds its frozen results through ``_built`` (their fields into ``__dict__`` at
+    once): the same object as the constructor's, equal, pickled and replaced alike; a missing or extra field is an
+    error, never a half-built result."""
+    import dataclasses
+    import pickle
+
+    from ipeep.curving.truck import BodyLoads, CurvingResult, _built
+
+    result = solve_truck(params, 400.0, 0.1, 30.0)
+    for obj in (result, result.loads):
+        fields = {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)}
+        made = type(obj)(**fields)
+        assert made == obj and dataclasses.asdict(made) == dataclasses.asdict(obj)
+        assert pickle.loads(pickle.dumps(obj)) == obj
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            obj.leading = False if isinstance(obj, CurvingResult) else obj.wind_n
+    assert dataclasses.replace(result, leading=False).leading is False
+    fields = {f.name: getattr(result.loads, f.name) for f in dataclasses.fields(result.loads)}
+    with pytest.raises(TypeError):
+        _built(BodyLoads, **{k: v for k, v in fields.items() if k != "wind_n"})
+    with pytest.raises(TypeError):
+        _built(BodyLoads, **fields, extra=1.0)
