@@ -85,9 +85,23 @@ class PiecewiseLinear:
         k = np.where(x < xs[0], 0.0, slope[j])
         return cum[j] + (ys[j] * dx + 0.5 * k * dx * dx)
 
+    def rise_over(self, s: np.ndarray, length: float) -> np.ndarray:
+        """:math:`y(s) - y(s - length)` (head and tail evaluated in one call)."""
+        s = np.asarray(s, dtype=float)
+        y = self(_ends(s, length))
+        return (y[:s.size] - y[s.size:]).reshape(s.shape)
+
     def mean_over(self, s: np.ndarray, length: float) -> np.ndarray:
-        """Mean of the function over ``[s - length, s]``."""
-        return (self.integral(s) - self.integral(s - length)) / length
+        """Mean of the function over ``[s - length, s]`` (head and tail evaluated in one call)."""
+        s = np.asarray(s, dtype=float)
+        c = self.integral(_ends(s, length))
+        return ((c[:s.size] - c[s.size:]) / length).reshape(s.shape)
+
+
+def _ends(s: np.ndarray, length: float) -> np.ndarray:
+    """The heads ``s`` and the tails ``s - length`` of a train, flat, heads first."""
+    flat = s.ravel()
+    return np.concatenate((flat, flat - length))
 
 
 def elevation_profile(corridor: Corridor) -> PiecewiseLinear:
@@ -330,6 +344,9 @@ def check_restrictions(restrictions: Sequence[SpeedRestriction], stops: Sequence
     InputError
         Naming the restriction's reason and its place (milepost and nearest station).
     """
+    table = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).reshape(-1, 3)
+    if np.isfinite(table).all() and (table[:, 1] > table[:, 0]).all() and (table[:, 2] > 0).all():
+        return  # all obeyable (the common case); otherwise name the first that is not
     for r in restrictions:
         if not (math.isfinite(r.start_m) and math.isfinite(r.end_m) and math.isfinite(r.speed_m_per_s)):
             raise InputError(f"speed restriction {r.reason!r} has a non-finite start, end or speed")

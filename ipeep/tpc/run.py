@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 import threading
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,7 +39,7 @@ from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
 from ipeep.restrictions import SpeedRestriction
 from ipeep.tpc import jit
-from ipeep.tpc.capability import capability
+from ipeep.tpc.capability import LevelCurves, capability
 from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
 from ipeep.tpc.ledger import CapabilityError, ledger, potential_energy_reduction, to_kwh
 from ipeep.tpc.profile import (
@@ -51,7 +51,7 @@ from ipeep.tpc.profile import (
     stop_grid,
     uniform_grids,
 )
-from ipeep.tpc.supply import assumptions, line_supply, voltage_factor
+from ipeep.tpc.supply import Sections, assumptions, line_supply, voltage_factor
 from ipeep.units import G0_M_PER_S2, MILE_M, SHORT_TON_KG
 
 DEFAULT_STEP_S = 2.0
@@ -75,8 +75,6 @@ SETUP_CACHE_SIZE = 16
 """Setups (grid, profile forces, capability tables) of the most recent train/route/options kept for reuse."""
 _setups: OrderedDict[tuple[Any, ...], _Setup] = OrderedDict()
 _setups_lock = threading.Lock()
-CURVES_PER_SETUP = 8
-"""Capability curves (one per top speed) a setup keeps; a time-allowance search meets a new top speed each run."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -131,9 +129,10 @@ class Run:
         All restrictions the run obeyed.
     assumptions : list of str
         Defaults the run applied for data the inputs did not state (line receptivity, power factor, ...).
-    capability : dict of numpy.ndarray
-        Level tangent track curves (figure A-4): ``speed_m_per_s``, ``tractive_effort_n``,
-        ``braking_effort_n``, ``acceleration_m_per_s2``, ``deceleration_m_per_s2``.
+    capability : mapping of str to numpy.ndarray
+        Level tangent track curves (figure A-4, :class:`~ipeep.tpc.capability.LevelCurves`): ``speed_m_per_s``,
+        ``tractive_effort_n``, ``braking_effort_n``, ``electric_brake_effort_n``, ``acceleration_m_per_s2``,
+        ``deceleration_m_per_s2``.
     """
 
     summary: dict[str, Any]
@@ -143,7 +142,7 @@ class Run:
     stations: list[dict[str, Any]]
     ledger_residual_kwh: float
     restrictions: list[SpeedRestriction] = field(default_factory=list)
-    capability: dict[str, np.ndarray] = field(default_factory=dict)
+    capability: Mapping[str, np.ndarray] = field(default_factory=dict)
     assumptions: list[str] = field(default_factory=list)
 
     def segments(self) -> list[dict[str, Any]]:
@@ -227,18 +226,29 @@ def civil_restrictions(trainset: Trainset, corridor: Corridor) -> list[SpeedRest
     Sec. A.1.1 e (speed restriction versus position), table 2-2 (civil versus train dependent,
     signalling without cab signals: 79 mph).
     """
-    end = corridor.route_length_m
-    out = [SpeedRestriction(0.0, end, corridor.max_speed, "line speed"),
-           SpeedRestriction(0.0, end, trainset.max_speed, "train maximum speed")]
-    if trainset.operation.cruise_speed is not None:
-        out.append(SpeedRestriction(0.0, end, trainset.operation.cruise_speed, "cruising speed cap"))
-    out += [SpeedRestriction(x.start, x.end, x.speed, x.reason or "civil") for x in corridor.speed_limits]
+    return _civil(trainset, corridor, _corridor_limits(corridor))
+
+
+def _corridor_limits(corridor: Corridor) -> list[SpeedRestriction]:
+    """The corridor's own part of :func:`civil_restrictions`, in its order: civil limits, signalling, curves' own
+    speeds (the same for every train: a route keeps it)."""
+    out = [SpeedRestriction(x.start, x.end, x.speed, x.reason or "civil") for x in corridor.speed_limits]
     out += [SpeedRestriction(x.start, x.end, x.max_speed, f"signalling: {x.system}") for x in corridor.signalling]
     for i, c in enumerate(corridor.curves):
         if c.speed is not None:
             a, b = c.extent
             out.append(SpeedRestriction(a, b, c.speed, f"curve {c.name or i + 1}: civil"))
-    return sorted(out, key=lambda r: (r.start_m, r.end_m))
+    return out
+
+
+def _civil(trainset: Trainset, corridor: Corridor, own: list[SpeedRestriction]) -> list[SpeedRestriction]:
+    """:func:`civil_restrictions` from the corridor's own limits ``own`` (:func:`_corridor_limits`)."""
+    end = corridor.route_length_m
+    out = [SpeedRestriction(0.0, end, corridor.max_speed, "line speed"),
+           SpeedRestriction(0.0, end, trainset.max_speed, "train maximum speed")]
+    if trainset.operation.cruise_speed is not None:
+        out.append(SpeedRestriction(0.0, end, trainset.operation.cruise_speed, "cruising speed cap"))
+    return sorted(out + own, key=lambda r: (r.start_m, r.end_m))
 
 
 def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[SpeedRestriction] | None = None,
@@ -403,7 +413,7 @@ class _Setup:
         self.start_m, self.end_m = route.start_m, route.end_m
         self.passed = route.passed
         _check_supply(trainset, corridor, self.start_m, self.end_m)
-        merged = civil_restrictions(trainset, corridor) + list(restrictions)
+        merged = _civil(trainset, corridor, route.civil) + list(restrictions)
         self.station_places = route.station_places
         check_restrictions(merged, route.stop_places, self.station_places)
         self.restrictions = merged
@@ -425,11 +435,13 @@ class _Setup:
         self.pe_reduction_j = potential_energy_reduction(self.cap.mass_kg, float(mean_h[0]), float(mean_h[1]))
         index = np.searchsorted(self.nodes, route.stop_positions)
         self.stop_index = {int(i): st for i, st in zip(index, stops, strict=True)}
+        self.intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
+        self.dwell_s = float(sum(st.dwell for st in self.intermediate))
+        self._assumptions: dict[bool, list[str]] = {}
         node_caps = np.minimum(np.concatenate((self.caps[:1], self.caps)), np.concatenate((self.caps, self.caps[-1:])))
         node_caps[index] = 0.0
         self.node_caps = node_caps
         self.load_factor = trainset.operation.load_factor if load_factor is None else load_factor
-        self._curves: dict[float, dict[str, np.ndarray]] = {}
         vehicles = trainset.vehicles
         self.consist = (len(vehicles), trainset.trailing_vehicles, trainset.seats, self.cap.mass_kg / SHORT_TON_KG,
                         sum(x.empty_mass for x in vehicles if not x.powered) / SHORT_TON_KG)
@@ -447,6 +459,16 @@ class _Setup:
         self.stop_places = {round(st.position, 6): st for st in self.stop_index.values()}
         self.passed_at = np.array([st.position for st in self.passed], dtype=float)
 
+    def assumptions(self, refused: bool) -> list[str]:
+        """The supply defaults of a run of this setup (:func:`ipeep.tpc.supply.assumptions`), which depend on the
+        run only through whether the line refused regenerated energy; worked out once for each (a new list each
+        call)."""
+        said = self._assumptions.get(refused)
+        if said is None:
+            said = self._assumptions[refused] = assumptions(self.trainset, self.corridor, self.start_m, self.end_m,
+                                                            1.0 if refused else 0.0)
+        return list(said)
+
     def profile_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Train-averaged grade and curve resistance [N] at head positions ``x`` [m] (:mod:`ipeep.tpc.profile`)."""
         cap = self.cap
@@ -459,9 +481,10 @@ class _Setup:
     def run(self, coast_ratio: float, cruise_m_per_s: float) -> Run:
         node_caps = np.minimum(self.node_caps, cruise_m_per_s) if math.isfinite(cruise_m_per_s) else self.node_caps
         forces = self.forces
-        env, starts = envelope(self.nodes, node_caps, forces, self.cap, coast_ratio, self.station_places)
-        nodes, env, forces, origin = insert_brake_starts(self.nodes, env, forces, starts)
-        s, v, source = forward(nodes, env, forces, self.cap, self.station_places)
+        k = jit.kernels(2 * len(self.nodes))  # one set for the whole run (both passes count towards ``auto``)
+        env, starts = envelope(self.nodes, node_caps, forces, self.cap, coast_ratio, self.station_places, kernels=k)
+        nodes, env, forces, origin = insert_brake_starts(self.nodes, env, forces, starts, kernels=k)
+        s, v, source = forward(nodes, env, forces, self.cap, self.station_places, kernels=k)
         still = np.nonzero(v[:-1] + v[1:] <= 0.0)[0]
         if still.size:  # a step the train would cover at zero speed (no finite time): refuse, naming it
             i = int(still[0])
@@ -473,17 +496,18 @@ class _Setup:
         added = at < 0
         if added.any():
             grade_n[added], curve_n[added] = self.profile_forces(s[added])
-        return self._result(s, v, grade_n, curve_n, coast_ratio, cruise_m_per_s)
+        return self._result(k, s, v, grade_n, curve_n, coast_ratio, cruise_m_per_s)
 
-    def _result(self, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray, curve_n: np.ndarray, coast_ratio: float,
-                cruise: float) -> Run:
+    def _result(self, k: Any, s: np.ndarray, v: np.ndarray, grade_n: np.ndarray, curve_n: np.ndarray,
+                coast_ratio: float, cruise: float) -> Run:
         ts, cap, corridor = self.trainset, self.cap, self.corridor
         length = cap.length_m
-        intermediate = [st for i, st in self.stop_index.items() if 0 < i < len(self.nodes) - 1]
-        dwell = float(sum(st.dwell for st in intermediate))
-        supply = line_supply(corridor, s, intermediate) if ts.propulsion.type is PropulsionType.ELECTRIC else None
-        steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply)
-        traj, stations = self._trajectory(s, v, steps)
+        intermediate, dwell = self.intermediate, self.dwell_s
+        supply = (line_supply(corridor, s, intermediate, self.route.sections)
+                  if ts.propulsion.type is PropulsionType.ELECTRIC else None)
+        steps = ledger(ts, cap, s, v, grade_n, curve_n, self.pe_reduction_j, dwell, self.station_places, supply,
+                       kernels=k)
+        traj, stations = self._trajectory(k, s, v, steps)
         run_time = float(traj.time_s[-1])
         energy = to_kwh(steps.terms)
         residual = energy.pop("residual")
@@ -527,40 +551,22 @@ class _Setup:
             intensity["gallons_per_mile"] = energy["fuel_gallons"] / miles
             intensity["seat_miles_per_gallon"] = (seats * miles / energy["fuel_gallons"]
                                                   if seats and energy["fuel_gallons"] > 0 else None)
-        curves = {name: column.copy() for name, column in self._capability_curves(float(v.max())).items()}
+        curves = LevelCurves(cap, float(v.max()))
         return Run(summary=summary, energy=energy, intensity=intensity, trajectory=traj, stations=stations,
                    ledger_residual_kwh=residual, restrictions=list(self.restrictions), capability=curves,
-                   assumptions=assumptions(ts, corridor, self.start_m, self.end_m, steps.terms["regeneration_refused"]))
+                   assumptions=self.assumptions(steps.terms["regeneration_refused"] > 0))
 
-    def _capability_curves(self, top_m_per_s: float) -> dict[str, np.ndarray]:
-        """Level tangent track curves of figure A-4 up to 1.1 x the run's top speed [m/s], 200 points (built once
-        per top speed: runs of one setup mostly share it)."""
-        curves = self._curves.get(top_m_per_s)
-        if curves is None:
-            cap = self.cap
-            level = np.linspace(0.0, top_m_per_s * 1.1 if top_m_per_s > 0 else 1.0, 200)
-            curves = {
-                "speed_m_per_s": level,
-                "tractive_effort_n": cap.lookup(cap.tractive, level),
-                "braking_effort_n": cap.lookup(cap.brake, level),
-                "electric_brake_effort_n": cap.lookup(cap.electric_brake, level),
-                "acceleration_m_per_s2": cap.acceleration_level(level),
-                "deceleration_m_per_s2": cap.deceleration_level(level),
-            }
-            if len(self._curves) < CURVES_PER_SETUP:
-                self._curves[top_m_per_s] = curves
-        return curves
-
-    def _trajectory(self, s: np.ndarray, v: np.ndarray, steps: Any) -> tuple[Trajectory, list[dict[str, Any]]]:
+    def _trajectory(self, k: Any, s: np.ndarray, v: np.ndarray, steps: Any
+                    ) -> tuple[Trajectory, list[dict[str, Any]]]:
         """Insert dwells at intermediate stops and accumulate time and energy."""
         n = len(s)
         dwell_at = np.zeros(n)
-        for i in np.nonzero(v == 0.0)[0]:
-            st = self.stop_places.get(round(float(s[i]), 6))
-            if st is not None and 0 < i < n - 1:
+        still = np.nonzero(v[1:-1] == 0.0)[0] + 1
+        for i, x in zip(still.tolist(), s[still].tolist(), strict=True):
+            st = self.stop_places.get(round(x, 6))
+            if st is not None:
                 dwell_at[i] = st.dwell
         aux = float(self.cap.auxiliary_power_w)
-        k = jit.kernels(0)
         if k.compiled:
             columns = jit.outputs(k, n + int(np.count_nonzero(dwell_at)), 7)
             k.trajectory_kernel(s, v, steps.dt, steps.line_energy, steps.acceleration, steps.effort, dwell_at, aux,
@@ -582,17 +588,17 @@ class _Setup:
             acceleration, effort = np.concatenate((seg_a, [0.0])), np.concatenate((seg_f, [0.0]))
         traj = Trajectory(position_m=pos, time_s=time, speed_m_per_s=spd, acceleration_m_per_s2=acceleration,
                           effort_n=effort, power_w=power, energy_j=energy)
-        stations = []
-        first = np.searchsorted(pos, self.passed_at - 1e-6).tolist()
-        last = (np.searchsorted(pos, self.passed_at + 1e-6, side="right") - 1).tolist()
-        for st, j, k in zip(self.passed, first, last, strict=True):
-            if j >= len(pos) or abs(pos[j] - st.position) > 1e-6:
-                t_pass = float(np.interp(st.position, pos, time))
-                j_t = k_t = t_pass
-            else:
-                j_t, k_t = float(time[j]), float(time[k])
-            stations.append({"name": st.name, "position_m": st.position, "arrival_s": j_t, "departure_s": k_t,
-                             "stop": st.stop})
+        # a station on a node arrives at its first row and departs at its last; one between nodes is passed at
+        # the time interpolated there
+        at = self.passed_at
+        first = np.minimum(np.searchsorted(pos, at - 1e-6), len(pos) - 1)
+        last = np.searchsorted(pos, at + 1e-6, side="right") - 1
+        on_node = np.abs(pos[first] - at) <= 1e-6
+        passing = np.interp(at, pos, time)
+        arrival = np.where(on_node, time[first], passing).tolist()
+        departure = np.where(on_node, time[last], passing).tolist()
+        stations = [{"name": st.name, "position_m": st.position, "arrival_s": a, "departure_s": d, "stop": st.stop}
+                    for st, a, d in zip(self.passed, arrival, departure, strict=True)]
         return traj, stations
 
 
@@ -621,7 +627,8 @@ class _Route:
     """What a run needs of the corridor alone, worked out once for the runs of every train on it.
 
     The stops, the track profiles (elevation and curvature, :mod:`ipeep.tpc.profile`) with their running
-    integrals, the profile breakpoints, and per train length: the mean elevation at the ends, the uniform grids
+    integrals, the profile breakpoints, the electrification sections (:class:`~ipeep.tpc.supply.Sections`), the
+    corridor's own speed limits, and per train length: the mean elevation at the ends, the uniform grids
     (:func:`~ipeep.tpc.profile.uniform_grids`, per set of restrictions, step and refinements) and the profile
     geometry at their nodes (the rise of the elevation over the train and its mean curvature, which the train's
     mass turns into forces, :meth:`_Setup.profile_forces`). A sweep's cases differ in the train but share the
@@ -651,12 +658,19 @@ class _Route:
         self.breakpoints = breakpoints(corridor)
         self.elevation = elevation_profile(corridor)
         self.curvature = curvature_profile(corridor)
+        self.sections = Sections.of(corridor)
+        self.civil = _corridor_limits(corridor)
         self._lock = threading.Lock()
         self._grids: OrderedDict[tuple[Any, ...], tuple[Any, Any]] = OrderedDict()
+        self._grid_nodes: dict[int, np.ndarray] = {}
+        """The node arrays of the grids kept, by identity (rebuilt when a grid is added: iterating ``_grids``
+        would hash its long keys again)."""
         self._geometry: OrderedDict[tuple[int, float], tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()
         self._mean_elevation: OrderedDict[float, np.ndarray] = OrderedDict()
 
-    def _kept(self, held: OrderedDict[Any, Any], key: Any, build: Any) -> Any:
+    def _kept(self, held: OrderedDict[Any, Any], key: Any, build: Any, changed: Any = None) -> Any:
+        """``held[key]``, or ``build()`` kept there (the oldest of more than :data:`GRIDS_KEPT` dropped, then
+        ``changed()`` called under the lock)."""
         with self._lock:
             found = held.get(key)
             if found is not None:
@@ -667,29 +681,37 @@ class _Route:
             held[key] = found
             while len(held) > self.GRIDS_KEPT:
                 held.popitem(last=False)
+            if changed is not None:
+                changed()
         return found
 
     def uniform_grids(self, restrictions: Sequence[SpeedRestriction], length_m: float, step_s: float,
                       refine: tuple[tuple[float, float, int], ...]) -> tuple[Any, Any]:
         """:func:`~ipeep.tpc.profile.uniform_grids` of this route for these restrictions (all of them, civil and
         train-dependent), train length [m], step [s] and refinements."""
-        key = (tuple((r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions), length_m, step_s, refine)
+        # the limits' bytes: a key cheap to hash (a tuple of tuples of floats hashes every float at each lookup)
+        limits = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).tobytes()
+        key = (limits, length_m, step_s, refine)
 
         def build() -> tuple[Any, Any]:
             bp = self.breakpoints
             fixed = np.concatenate((self.stop_positions, bp, bp + length_m))
             return uniform_grids(self.start_m, self.end_m, fixed, restrictions, length_m, step_s, refine)
 
-        return self._kept(self._grids, key, build)
+        return self._kept(self._grids, key, build, self._index_grids)
+
+    def _index_grids(self) -> None:
+        """Rebuild :attr:`_grid_nodes` (under the lock, after a grid was added and the oldest dropped)."""
+        self._grid_nodes = {id(nodes): nodes for pair in self._grids.values() for nodes, _ in pair}
 
     def profile_at(self, x: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
         """The rise of the elevation over a train of ``length_m`` [m] with its head at ``x`` [m],
         :math:`h(x) - h(x - L)` [m], and the mean curvature over it [rad]; kept for the grids' node arrays."""
 
         def build() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            return (x, self.elevation(x) - self.elevation(x - length_m), self.curvature.mean_over(x, length_m))
+            return x, self.elevation.rise_over(x, length_m), self.curvature.mean_over(x, length_m)
 
-        if not any(x is nodes for grids in list(self._grids.values()) for nodes, _ in grids):
+        if self._grid_nodes.get(id(x)) is not x:
             return build()[1:]
         # each entry holds its node array, so the id it is keyed by is not reused while it is kept
         _, rise, curvature = self._kept(self._geometry, (id(x), length_m), build)
