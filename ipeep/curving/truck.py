@@ -422,8 +422,8 @@ def body_loads(params: TruckParams, radius_m: float, superelevation_m: float, sp
         axle_normal.append(normal)
         axle_moment.append(moment)
         wheels += [0.5 * normal + moment / (2.0 * p.half_gauge_m), 0.5 * normal - moment / (2.0 * p.half_gauge_m)]
-    return BodyLoads(
-        lateral_acceleration_m_per_s2=a_lat, normal_acceleration_m_per_s2=a_norm,
+    return _built(
+        BodyLoads, lateral_acceleration_m_per_s2=a_lat, normal_acceleration_m_per_s2=a_norm,
         wheelset_lateral_n=p_a, truck_lateral_n=p_t, carbody_lateral_n=p_c, wind_n=f_n, buff_lateral_n=f_bl,
         active_roll_rad=active_roll_rad, carbody_roll_rad=passive_roll + active_roll_rad,
         secondary_deflection_m=deflection, on_lateral_stops=on_stops, carbody_lateral_m=x_b,
@@ -599,8 +599,6 @@ class CurvingBatch:
 
 _NO_CONFIGURATION = ("no flanging configuration is physically consistent (singular truck equations or inconsistent "
                      "contact); check the stiffnesses and the flange clearance")
-_TRIALS = {first: (first, *(k for k in eq.FLANGE_ORDER if k != first)) for first in eq.FLANGE_ORDER}
-"""The flanging configurations in the order a problem tries them, after its previous step's."""
 SCALAR_BATCH_SIZE = 24
 """Batches up to this many problems are solved one problem at a time on floats (:meth:`TruckModel.solve`'s path),
 larger ones on numpy columns: both execute the formulas of :mod:`ipeep.curving.equilibrium` and agree bit for
@@ -750,9 +748,9 @@ def _iterate_batch(constants: _BatchConstants, p: eq.Problem, adhesion_limit: st
 
 
 def _flanging_batch(constants: _BatchConstants, p: eq.Problem, sums: tuple, first: tuple):
-    """:meth:`TruckModel._flanging_one` for a batch: each problem tries its configuration ``first``, then the others
-    in order, and keeps the first consistent one. Returns the displacements, configurations and whether one was
-    found."""
+    """The flanging search of :func:`ipeep.curving.equilibrium.iterate_one` for a batch: each problem tries its
+    configuration ``first``, then the others in order, and keeps the first consistent one. Returns the displacements,
+    configurations and whether one was found."""
     c = constants.constants
     equations = eq.wheelset_equations(c, p, sums)
     w = eq.solve_wheelsets(c, equations, *first)
@@ -802,6 +800,7 @@ class TruckModel:
         patch = self.nominal_patch
         self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,
                                       patch.f22_n, patch.f23_nm, nominal)
+        self._trials = eq.flange_trials(self.constants)
 
     @cached_property
     def constant_row(self) -> list[float]:
@@ -835,12 +834,13 @@ class TruckModel:
         loads = body_loads(self.params, radius, cant, speed, wind_pressure_pa=wind_pressure_pa,
                            buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
         c = self.constants
-        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, *(getattr(loads, name) for name in _LOAD_COLUMNS), radius,
+        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, loads.truck_load, loads.truck_lateral_n,  # _LOAD_COLUMNS
+                       loads.carbody_lateral_n, loads.wind_n, loads.buff_lateral_n, loads.wheelset_lateral_n, radius,
                        yaw_torque_nm, gravitational_stiffness)
         iterations, w, scale, config = self._iterate_one(p, adhesion_limit, radius, speed)
         out = eq.outputs(eq.SCALAR, c, p, w, scale, config[0], config[1])
-        return CurvingResult(
-            radius_m=radius, superelevation_m=cant, speed_m_per_s=speed,
+        return _built(
+            CurvingResult, radius_m=radius, superelevation_m=cant, speed_m_per_s=speed,
             unbalance_m=eq.unbalance(eq.SCALAR, radius, cant, speed, self.params.gauge), leading=self.leading,
             wind_pressure_pa=wind_pressure_pa, buff_force_n=buff_force_n, displacements=out.displacements,
             angle_of_attack_rad=(-w[1], -w[3]), flange_contact=config, loads=loads,
@@ -851,33 +851,15 @@ class TruckModel:
             adhesion_limit=adhesion_limit, notes=_notes(loads.wheel_normal_n, loads.on_lateral_stops, scale))
 
     def _iterate_one(self, p: eq.Problem, adhesion_limit: str, radius: float, speed: float):
-        """The adhesion iteration of one problem: (iterations, wheelset displacements, scale factors, flanging)."""
-        c = self.constants
-        scale = previous = (1.0, 1.0, 1.0, 1.0)
-        config = (0, 0)
-        for iteration in count(1):
-            w, config = self._flanging_one(p, eq.creep_sums(p, scale), config)
-            creep_x, creep_y = eq.creepages(c, p, *w)
-            new = eq.adhesion_scale(eq.SCALAR, c, p, creep_x, creep_y, w[0], w[2], adhesion_limit)
-            if eq.settled(new, scale):
-                return iteration, w, scale, config
-            if iteration >= MAX_ADHESION_ITERATIONS:
-                raise ConvergenceError(_unsettled(radius, speed, new))
-            previous, scale = scale, eq.next_scale(eq.SCALAR, iteration, previous, scale, new)
-
-    def _flanging_one(self, p: eq.Problem, sums: tuple, first: tuple[int, int]):
-        """The wheelset displacements of the first consistent flanging configuration: ``first`` (the previous
-        step's), then the others in :data:`~ipeep.curving.equilibrium.FLANGE_ORDER`."""
-        c = self.constants
-        equations = eq.wheelset_equations(c, p, sums)
-        for config in _TRIALS[first]:
-            try:
-                w = eq.solve_wheelsets(c, equations, *config)
-            except ZeroDivisionError:  # singular equations: not a solution
-                continue
-            if eq.consistent(eq.SCALAR, c, w[0], w[2], *config):
-                return w, config
-        raise ConvergenceError(_NO_CONFIGURATION)
+        """The adhesion iteration of one problem (:func:`ipeep.curving.equilibrium.iterate_one`): (iterations,
+        wheelset displacements, scale factors, flanging)."""
+        iterations, w, scale, config, unsettled = eq.iterate_one(self.constants, p, adhesion_limit, self._trials,
+                                                                 MAX_ADHESION_ITERATIONS)
+        if config is None:
+            raise ConvergenceError(_NO_CONFIGURATION)
+        if unsettled is not None:
+            raise ConvergenceError(_unsettled(radius, speed, unsettled))
+        return iterations, w, scale, config
 
     def solve_many(self, radii_m, superelevations_m, speeds_m_per_s, *, wind_pressure_pa: float = 0.0,
                    buff_force_n: float = 0.0, active_roll_rad: float | None = None, yaw_torque_nm: float = 0.0,
@@ -977,8 +959,8 @@ class TruckModel:
                 continue
             row = {name: values[k] for name, values in columns.items()}
             q, config, scale = row["displacements"], row["flange_contact"], row["creep_scale"]
-            out.append(CurvingResult(
-                radius_m=row["radius_m"], superelevation_m=row["superelevation_m"],
+            out.append(_built(
+                CurvingResult, radius_m=row["radius_m"], superelevation_m=row["superelevation_m"],
                 speed_m_per_s=row["speed_m_per_s"], unbalance_m=row["unbalance_m"], leading=self.leading,
                 wind_pressure_pa=wind, buff_force_n=buff, displacements=tuple(q),
                 angle_of_attack_rad=(-q[PSI1], -q[PSI2]), flange_contact=(config[0], config[1]), loads=loads,
@@ -1008,6 +990,21 @@ def _stacked(results: list[CurvingResult]) -> CurvingBatch:
         suspension_forces=column("suspension_forces"), residual_relative=column("residual_relative"),
         iterations=column("iterations", int), failure=(None,) * len(results),
         static_wheel_load_n=results[0].static_wheel_load_n)
+
+
+def _built(cls: type, **fields: Any) -> Any:
+    """An instance of the frozen dataclass ``cls`` from all its fields, equal to ``cls(**fields)``.
+
+    The ``__init__`` of a frozen dataclass sets each field with a call of ``object.__setattr__``; for the 27
+    fields of a :class:`CurvingResult` and the 15 of its :class:`BodyLoads` that was a sixth of a single truck
+    solution (issue 17). Here the fields go into the instance's ``__dict__`` at once. Fields missing or unknown
+    raise TypeError, as the constructor would.
+    """
+    if fields.keys() != cls.__dataclass_fields__.keys():
+        raise TypeError(f"{cls.__name__} takes exactly its fields {list(cls.__dataclass_fields__)}, got {list(fields)}")
+    obj = object.__new__(cls)
+    obj.__dict__.update(fields)
+    return obj
 
 
 def _notes(vertical_n, on_stops: bool, scale) -> tuple[str, ...]:
