@@ -254,24 +254,29 @@ class PoolExecutor(Executor):
         shipped = Shipped.of(context)
         light = Shipped(shipped.token, b"")
         mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)
-        more = True
-        while True:
-            for worker in pool:  # fill every worker up to its limit
-                while more and len(worker.in_flight) < IN_FLIGHT_PER_WORKER:
-                    chunk = next(todo, None)
-                    if chunk is None:
-                        more = False
-                        break
-                    seq = next(self._seq)
-                    self._send(worker, (seq, fn, light if worker.token == shipped.token else shipped, chunk))
-                    worker.token = shipped.token
-                    worker.in_flight.add(seq)
-                    mine.add(seq)
-            if not mine:
-                return
+        left = [True]
+
+        def fill(worker: _Worker) -> None:
+            """Send ``worker`` chunks up to its limit (the context's bytes with its first of this sweep)."""
+            while left[0] and len(worker.in_flight) < IN_FLIGHT_PER_WORKER:
+                chunk = next(todo, None)
+                if chunk is None:
+                    left[0] = False
+                    return
+                seq = next(self._seq)
+                self._send(worker, (seq, fn, light if worker.token == shipped.token else shipped, chunk))
+                worker.token = shipped.token
+                worker.in_flight.add(seq)
+                mine.add(seq)
+
+        for worker in pool:
+            fill(worker)
+        while mine or (left[0] and any(w.in_flight for w in pool)):  # (workers that still owe an old sweep's)
             busy = {w.conn: w for w in pool if w.in_flight}
             for conn in wait(list(busy)):
-                seq, ok, value = self._receive(busy[conn])
+                worker = busy[conn]
+                seq, ok, value = self._receive(worker)
+                fill(worker)  # before the caller gets the answer: journaling it takes a while (fsync)
                 if seq not in mine:
                     continue  # the answer to a chunk of a sweep its caller stopped reading
                 mine.discard(seq)
