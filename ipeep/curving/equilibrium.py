@@ -245,15 +245,16 @@ def problem(xp: Any, c: Constants, normal: tuple, truck_load: Any, truck_lateral
     """
     curvature = 1.0 / radius
     f11, f22, f23, capacity = [], [], [], []
+    maximum, cbrt, nominal, c11, c22, c23, mu = xp.maximum, xp.cbrt, c.nominal_wheel_load, c.f11, c.f22, c.f23, c.mu
     for n in normal:
-        positive = xp.maximum(n, 0.0)
-        ratio = positive / c.nominal_wheel_load
-        root = xp.cbrt(ratio)
+        positive = maximum(n, 0.0)
+        ratio = positive / nominal
+        root = cbrt(ratio)
         square = root * root
-        f11.append(c.f11 * square)
-        f22.append(c.f22 * square)
-        f23.append(c.f23 * ratio)
-        capacity.append(c.mu * positive)
+        f11.append(c11 * square)
+        f22.append(c22 * square)
+        f23.append(c23 * ratio)
+        capacity.append(mu * positive)
     n0, n1, n2, n3 = normal
     axle_w = (n0 + n1, n2 + n3)
     transfer = (n0 - n1, n2 - n3)
@@ -681,8 +682,10 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
         s11_2, s22_2 = f11_2 * s2 + f11_3 * s3, f22_2 * s2 + f22_3 * s3
         a01, a10, d01, d10 = k01 + s22_1, k10 + yaw * s11_1, k23 + s22_2, k32 + yaw * s11_2
         b1, b3 = rhs1 + s11_1 * curv, rhs3 + s11_2 * curv
-        # solve_wheelsets and consistent, configuration by configuration (its a11, d11 are diag1, diag3)
-        front_kr = None  # the front block's flange term: x00 .. x11 are kept for the trials that share it
+        # solve_wheelsets and consistent, configuration by configuration (its a11, d11 are diag1, diag3); the front
+        # block's inverse (x00 .. x11) and its products are kept for the next trials with the same flange term on the
+        # front wheelset, its substitution (y0, y1) for those with the same front configuration
+        front_kr = front_config = None
         for config, kr1, kr2, load1, load2, lo1, hi1, lo2, hi2 in trials[first]:
             a00, d00, b0, b2 = diag0 + kr1, diag2 + kr2, rhs0 + load1, rhs2 + load2
             try:
@@ -690,22 +693,26 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
                     det_a = a00 * diag1 - a01 * a10
                     x00, x01 = (diag1 * u00 - a01 * u10) / det_a, (diag1 * u01 - a01 * u11) / det_a
                     x10, x11 = (a00 * u10 - a10 * u00) / det_a, (a00 * u11 - a10 * u01) / det_a
-                    front_kr = kr1
-                e00, e01 = d00 - (v00 * x00 + v01 * x10), d01 - (v00 * x01 + v01 * x11)
-                e10, e11 = d10 - (v10 * x00 + v11 * x10), diag3 - (v10 * x01 + v11 * x11)
+                    vx0, e01 = v00 * x00 + v01 * x10, d01 - (v00 * x01 + v01 * x11)
+                    e10, e11 = d10 - (v10 * x00 + v11 * x10), diag3 - (v10 * x01 + v11 * x11)
+                    front_kr, front_config = kr1, None
+                if config[0] != front_config:
+                    y0, y1 = (diag1 * b0 - a01 * b1) / det_a, (a00 * b1 - a10 * b0) / det_a
+                    vy0, h1 = v00 * y0 + v01 * y1, b3 - (v10 * y0 + v11 * y1)
+                    front_config = config[0]
+                e00 = d00 - vx0
                 det_e = e00 * e11 - e01 * e10
-                y0, y1 = (diag1 * b0 - a01 * b1) / det_a, (a00 * b1 - a10 * b0) / det_a
-                h0, h1 = b2 - (v00 * y0 + v01 * y1), b3 - (v10 * y0 + v11 * y1)
+                h0 = b2 - vy0
                 x2, psi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
                 x1, psi1 = y0 - (x00 * x2 + x01 * psi2), y1 - (x10 * x2 + x11 * psi2)
                 q0 = b0 - (a00 * x1 + a01 * psi1 + u00 * x2 + u01 * psi2)
                 q1 = b1 - (a10 * x1 + diag1 * psi1 + u10 * x2 + u11 * psi2)
                 q2 = b2 - (v00 * x1 + v01 * psi1 + d00 * x2 + d01 * psi2)
                 q3 = b3 - (v10 * x1 + v11 * psi1 + d10 * x2 + diag3 * psi2)
-                y0, y1 = (diag1 * q0 - a01 * q1) / det_a, (a00 * q1 - a10 * q0) / det_a
-                h0, h1 = q2 - (v00 * y0 + v01 * y1), q3 - (v10 * y0 + v11 * y1)
-                dx2, dpsi2 = (e11 * h0 - e01 * h1) / det_e, (e00 * h1 - e10 * h0) / det_e
-                dx1, dpsi1 = y0 - (x00 * dx2 + x01 * dpsi2), y1 - (x10 * dx2 + x11 * dpsi2)
+                z0, z1 = (diag1 * q0 - a01 * q1) / det_a, (a00 * q1 - a10 * q0) / det_a
+                g0, g1 = q2 - (v00 * z0 + v01 * z1), q3 - (v10 * z0 + v11 * z1)
+                dx2, dpsi2 = (e11 * g0 - e01 * g1) / det_e, (e00 * g1 - e10 * g0) / det_e
+                dx1, dpsi1 = z0 - (x00 * dx2 + x01 * dpsi2), z1 - (x10 * dx2 + x11 * dpsi2)
             except ZeroDivisionError:  # singular equations: not a solution
                 continue
             x1, psi1, x2, psi2 = x1 + dx1, psi1 + dpsi1, x2 + dx2, psi2 + dpsi2

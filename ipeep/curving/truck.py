@@ -411,7 +411,7 @@ def body_loads(params: TruckParams, radius_m: float, superelevation_m: float, sp
     else:
         deflection = free
     x_b = deflection - (d3 - d1) * passive_roll - (d3 - d6) * active_roll_rad
-    n_a, n_t, n_c = (m * a_norm for m in (p.wheelset_mass_kg, p.truck_frame_mass_kg, p.carbody_mass_kg))
+    n_a, n_t, n_c = p.wheelset_mass_kg * a_norm, p.truck_frame_mass_kg * a_norm, p.carbody_mass_kg * a_norm
     half_body_moment = 0.5 * (p_c * d3 + f_n * d4 + 2.0 * f_bl * d5 + n_c * x_b)
     b1 = 0.5 * p.wheelbase_m
     front_share = (p.centre_plate_offset_m + b1) / (2.0 * b1)
