@@ -5,7 +5,10 @@ solution of :meth:`ipeep.curving.truck.TruckModel.solve`, which pays no numpy ov
 with one entry per problem (:meth:`~ipeep.curving.truck.TruckModel.solve_batch`). The few operations that differ
 between the two (a selection, a guarded quotient, a square root) go through the ``xp`` argument, :data:`SCALAR`
 or :data:`ARRAY`; everything else is the same IEEE arithmetic in the same order, so a problem solved alone and
-the same problem inside a batch agree bit for bit.
+the same problem inside a batch agree bit for bit. The one exception is the adhesion iteration of a single problem,
+:func:`iterate_one`: its steps (:func:`creep_sums` to :func:`next_scale`) written out on local floats, the same
+operations without a function call or a tuple per step, which halves the time of one truck solution (issue 17);
+the tests compare it with the batch's steps bit for bit.
 
 The seven equations ``A q = r`` of (C-1)-(C-7) are solved by condensation. The truck-frame block ``T`` of the
 suspension matrix (``x_t, psi_t, phi_t``) carries no wheel/rail term, so it is eliminated once per truck model:

@@ -224,3 +224,35 @@ def test_governing_assessments_keep_the_vehicle_closest_to_a_limit_as_assessed_a
         want = max(range(len(vehicles)), key=lambda i: every[i][k].governing.utilisation)
         assert j == want and assessment.to_dict() == every[want][k].to_dict()
     assert [j for j, _ in kept] == [1, 1, 1, 1]  # the coach governs, and its copy never wins the tie
+
+
+@pytest.mark.parametrize("mode", ["axle", "wheel"])
+def test_one_point_equals_its_row_of_a_batch_under_each_adhesion_limit(mode, coach, monkeypatch):
+    """Issue 17: the single problem's unrolled adhesion iteration (``equilibrium.iterate_one``) takes the same steps
+    as a batch's under the report's per-axle limit and under Coulomb's per-wheel limit alone, bit for bit."""
+    import ipeep.curving.truck as truck
+
+    monkeypatch.setattr(truck, "SCALAR_BATCH_SIZE", 0)
+    model = TruckModel(curving_params_from_model(coach), leading=False)
+    radii = [degree_of_curve_to_radius(math.radians(d)) for d in (0.5, 4.0, 8.0, 12.0)]
+    speeds = [50.0, 30.0, 12.0, 28.0]
+    batch = model.solve_many(radii, [4 * INCH_M] * 4, speeds, wind_pressure_pa=WIND_PRESSURE_PA,
+                             adhesion_limit=mode)
+    limited = False
+    for b, r, v in zip(batch, radii, speeds, strict=True):
+        one = model.solve(r, 4 * INCH_M, v, wind_pressure_pa=WIND_PRESSURE_PA, adhesion_limit=mode)
+        assert one.to_dict() == b.to_dict() and one.iterations == b.iterations
+        for name in _FIELDS:
+            assert np.array_equal(getattr(one, name), getattr(b, name)), name
+        limited |= min(one.creep_scale) < 1.0
+    assert limited
+
+
+def test_no_consistent_flanging_configuration_is_a_convergence_error(coach):
+    """A single problem whose flanging trials are all inconsistent raises the batch's reason."""
+    model = TruckModel(curving_params_from_model(coach))
+    radius = degree_of_curve_to_radius(math.radians(12.0))
+    assert model.solve(radius, 0.0, 30.0).flange_contact != (0, 0)
+    model._trials = {first: trials[:1] for first, trials in model._trials.items()}  # only the previous step's
+    with pytest.raises(ConvergenceError, match="no flanging configuration"):
+        model.solve(radius, 0.0, 30.0)
