@@ -254,14 +254,15 @@ class PoolExecutor(Executor):
         shipped = Shipped.of(context)
         light = Shipped(shipped.token, b"")
         mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)
-        left = [True]
+        left = True  # chunks not yet sent
 
         def fill(worker: _Worker) -> None:
             """Send ``worker`` chunks up to its limit (the context's bytes with its first of this sweep)."""
-            while left[0] and len(worker.in_flight) < IN_FLIGHT_PER_WORKER:
+            nonlocal left
+            while left and len(worker.in_flight) < IN_FLIGHT_PER_WORKER:
                 chunk = next(todo, None)
                 if chunk is None:
-                    left[0] = False
+                    left = False
                     return
                 seq = next(self._seq)
                 self._send(worker, (seq, fn, light if worker.token == shipped.token else shipped, chunk))
@@ -271,7 +272,7 @@ class PoolExecutor(Executor):
 
         for worker in pool:
             fill(worker)
-        while mine or (left[0] and any(w.in_flight for w in pool)):  # (workers that still owe an old sweep's)
+        while mine or (left and any(w.in_flight for w in pool)):  # (workers that still owe an old sweep's)
             busy = {w.conn: w for w in pool if w.in_flight}
             for conn in wait(list(busy)):
                 worker = busy[conn]
