@@ -202,7 +202,7 @@ def ledger(trainset: Trainset, cap: Capability, s: np.ndarray, v: np.ndarray, gr
 
 
 def _blocked_sums(rows: np.ndarray) -> np.ndarray:
-    """Sums of the rows of ``rows`` as the kernels form them: blocks of :data:`ipeep.tpc.kernel_defs.BLOCK` in order,
+    """Sums of the rows of ``rows`` as the kernels form them: blocks of :data:`ipeep.tpc.kernels.BLOCK` in order,
     then the blocks in order (:func:`ipeep.tpc.kernels.flush`), so that both give the same bits."""
     count, n = rows.shape
     blocks = -(-n // kernel_defs.BLOCK)
