@@ -620,6 +620,19 @@ def flange_trials(c: Constants) -> dict:
     return {first: (terms[first], *(terms[k] for k in FLANGE_ORDER if k != first)) for first in FLANGE_ORDER}
 
 
+def _axle_room(creep: float, grav: float, capacity: float) -> float:
+    """The factor [-] on an axle's lateral creep forces that keeps them with the gravitational stiffness force within
+    the axle's adhesion :math:`\\mu W` (``capacity`` [N]); one axle of :func:`adhesion_scale`, on floats, with the
+    same operations (``creep`` and ``grav`` [N])."""
+    total = creep + grav
+    if (total > capacity or total < -capacity) and creep != 0.0:  # |total| > mu W
+        room = (capacity - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
+        if 0.0 > room:
+            return 0.0
+        return 1.0 if 1.0 < room else room
+    return 1.0
+
+
 def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iterations: int) -> tuple:
     """The adhesion iteration of one problem on Python floats: the steps of a batch, unrolled.
 
@@ -674,7 +687,6 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
     u00, u01, u10, u11, v00, v01, v10, v11 = c.coupling
     wheel, axle = mode != "axle", mode != "wheel"
     tolerance, nan, sqrt = ADHESION_TOLERANCE, math.nan, math.sqrt
-    low_cap1, low_cap2 = -axle_cap1, -axle_cap2
     s0 = s1 = s2 = s3 = p0 = p1 = p2 = p3 = 1.0
     first = (0, 0)
     iteration = 0
@@ -747,30 +759,12 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
             if demand > cap3:
                 n3 = cap3 / demand
         if axle:
-            creep = fy0 + fy1
-            grav = transfer1 * lam + stiff1 * lam * x1 / a1
-            room = 1.0
-            total = creep + grav
-            if (total > axle_cap1 or total < low_cap1) and creep != 0.0:  # |total| > mu W
-                room = (axle_cap1 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
-                if 0.0 > room:
-                    room = 0.0
-                if 1.0 < room:
-                    room = 1.0
+            room = _axle_room(fy0 + fy1, transfer1 * lam + stiff1 * lam * x1 / a1, axle_cap1)
             if room < n0:
                 n0 = room
             if room < n1:
                 n1 = room
-            creep = fy2 + fy3
-            grav = transfer2 * lam + stiff2 * lam * x2 / a1
-            room = 1.0
-            total = creep + grav
-            if (total > axle_cap2 or total < low_cap2) and creep != 0.0:
-                room = (axle_cap2 - (1.0 if creep > 0.0 else -1.0) * grav) / abs(creep)
-                if 0.0 > room:
-                    room = 0.0
-                if 1.0 < room:
-                    room = 1.0
+            room = _axle_room(fy2 + fy3, transfer2 * lam + stiff2 * lam * x2 / a1, axle_cap2)
             if room < n2:
                 n2 = room
             if room < n3:
