@@ -111,28 +111,18 @@ def peer_route() -> dict:
             "headings": [[0.0, 0.0], [CURVE[0], 0.0], [CURVE[1], CURVE[2]], [LENGTH_M, CURVE[2]]]}
 
 
-def best_ms(fn, repeats: int) -> tuple[float, object]:
-    """Least CPU time [ms] of ``repeats`` calls of ``fn`` (after a warm-up) and its last result: on a machine
-    whose speed drifts with other work the least time is the one closest to the work itself."""
-    fn()
-    times, out = [], None
-    for _ in range(repeats):
-        t0 = time.process_time()
-        out = fn()
-        times.append(time.process_time() - t0)
-    return min(times) * 1e3, out
-
-
-def median_ms(fn, repeats: int) -> tuple[float, object]:
-    """Median [ms] of the CPU time of ``fn`` (this process's; on a machine shared with other work the wall time
-    also counts the time the process waits for a core) and its last result."""
+def cpu_ms(fn, repeats: int, pick=statistics.median) -> tuple[float, object]:
+    """``pick`` (default the median) of the CPU times [ms] of ``repeats`` calls of ``fn`` after a warm-up (this
+    process's time: on a machine shared with other work the wall time also counts the time the process waits for a
+    core), and its last result. ``pick=min`` gives the least time, on a machine whose speed drifts with other work
+    the one closest to the work itself."""
     fn()  # warm-up (imports, caches)
     times, out = [], None
     for _ in range(repeats):
         t0 = time.process_time()
         out = fn()
         times.append(time.process_time() - t0)
-    return statistics.median(times) * 1e3, out
+    return pick(times) * 1e3, out
 
 
 def nec(repeats: int) -> None:
@@ -141,7 +131,7 @@ def nec(repeats: int) -> None:
     results = {}
     for policy in ("off", "eager"):
         os.environ["IPEEP_JIT"] = policy
-        ms, run = median_ms(lambda: simulate(train, corridor), repeats)
+        ms, run = cpu_ms(lambda: simulate(train, corridor), repeats)
         results[policy] = run
         label = "compiled" if policy == "eager" else "pure Python"
         verdict = ""
@@ -150,7 +140,7 @@ def nec(repeats: int) -> None:
         print(f"   {label:12s} {ms:7.2f} ms median, {run.summary['nodes']} nodes, run time "
               f"{run.summary['run_time_s']:.1f} s{verdict}")
         if policy == "eager":
-            ms, fresh = median_ms(lambda: simulate(train.model_copy(), corridor.model_copy()), repeats)
+            ms, fresh = cpu_ms(lambda: simulate(train.model_copy(), corridor.model_copy()), repeats)
             print(f"   {'':12s} {ms:7.2f} ms median for new train and route objects each run (setup and curve "
                   f"speeds built)")
     same = results["off"].summary == results["eager"].summary and results["off"].energy == results["eager"].energy
@@ -175,7 +165,7 @@ def nec(repeats: int) -> None:
                                 else None, step_s=step)
             return simulate(train, route, restrictions=limits if route is corridor else None, step_s=step)
 
-        fixed, short_run = best_ms(lambda: once(short, DEFAULT_STEP_S), 10 * repeats)  # its own loop: warm caches
+        fixed, short_run = cpu_ms(lambda: once(short, DEFAULT_STEP_S), 10 * repeats, min)  # its own loop: warm caches
         fixed /= 1e3
         nodes = [once(corridor, step).summary["nodes"] for step in steps]  # warm-up
         best = [math.inf] * len(steps)
