@@ -21,8 +21,6 @@ from functools import cache, lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
-from pydantic import BeforeValidator, PlainSerializer, WithJsonSchema
-
 from ipeep.errors import InputError
 
 if TYPE_CHECKING:
@@ -605,6 +603,8 @@ def _quantity_type(kind: str, parse: Any = None) -> Any:
         ``parse(value, kind) -> float`` reading a document value; default :func:`parse_quantity`. Every value
         it returns is range-checked for the kind (:func:`check_range`).
     """
+    from pydantic import BeforeValidator, PlainSerializer, WithJsonSchema
+
     spec = KINDS[kind]
     example = {"ratio": "0.5 or '50 %'", "angle": "'2 deg'"}.get(kind, f"'1 {spec.si_unit}'")
     reader = parse_quantity if parse is None else parse
@@ -623,37 +623,31 @@ def _quantity_type(kind: str, parse: Any = None) -> Any:
     ]
 
 
-Length = _quantity_type("length")
-Distance = _quantity_type("distance")
-SmallLength = _quantity_type("small_length")
-Area = _quantity_type("area")
-Mass = _quantity_type("mass")
-Speed = _quantity_type("speed")
-Acceleration = _quantity_type("acceleration")
-Time = _quantity_type("time")
-Force = _quantity_type("force")
-Power = _quantity_type("power")
-ReactivePower = _quantity_type("reactive_power")
-Energy = _quantity_type("energy")
-Voltage = _quantity_type("voltage")
-Frequency = _quantity_type("frequency")
-Stiffness = _quantity_type("stiffness")
-Damping = _quantity_type("damping")
-RotationalStiffness = _quantity_type("rotational_stiffness")
-RotationalDamping = _quantity_type("rotational_damping")
-Inertia = _quantity_type("inertia")
-Pressure = _quantity_type("pressure")
-Volume = _quantity_type("volume")
-VolumeRate = _quantity_type("volume_rate")
-SpecificEnergyVolume = _quantity_type("specific_energy_volume")
-Money = _quantity_type("money")
-MoneyPerDistance = _quantity_type("money_per_distance")
-MoneyPerEnergy = _quantity_type("money_per_energy")
-MoneyPerVolume = _quantity_type("money_per_volume")
-MoneyPerTime = _quantity_type("money_per_time")
-SpecificResistance = _quantity_type("specific_resistance")
-LinearDrag = _quantity_type("linear_drag")
-QuadraticDrag = _quantity_type("quadratic_drag")
-Temperature = _quantity_type("temperature")
-Angle = _quantity_type("angle")
-Ratio = _quantity_type("ratio")
+QUANTITY_TYPES: dict[str, str] = {
+    "Length": "length", "Distance": "distance", "SmallLength": "small_length", "Area": "area", "Mass": "mass",
+    "Speed": "speed", "Acceleration": "acceleration", "Time": "time", "Force": "force", "Power": "power",
+    "ReactivePower": "reactive_power", "Energy": "energy", "Voltage": "voltage", "Frequency": "frequency",
+    "Stiffness": "stiffness", "Damping": "damping", "RotationalStiffness": "rotational_stiffness",
+    "RotationalDamping": "rotational_damping", "Inertia": "inertia", "Pressure": "pressure", "Volume": "volume",
+    "VolumeRate": "volume_rate", "SpecificEnergyVolume": "specific_energy_volume", "Money": "money",
+    "MoneyPerDistance": "money_per_distance", "MoneyPerEnergy": "money_per_energy",
+    "MoneyPerVolume": "money_per_volume", "MoneyPerTime": "money_per_time",
+    "SpecificResistance": "specific_resistance", "LinearDrag": "linear_drag", "QuadraticDrag": "quadratic_drag",
+    "Temperature": "temperature", "Angle": "angle", "Ratio": "ratio",
+}
+"""The schema types of quantity fields, by name, and their kinds: ``from ipeep.units import Length`` gives
+:func:`_quantity_type` of ``"length"``. Each is made at its first import (:func:`__getattr__`), so that a process
+that only converts or displays quantities (the report's figure workers) never imports pydantic."""
+
+
+def __getattr__(name: str) -> Any:
+    """The quantity field type ``name`` of :data:`QUANTITY_TYPES`, made once and then a plain module attribute."""
+    kind = QUANTITY_TYPES.get(name)
+    if kind is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    made = globals()[name] = _quantity_type(kind)
+    return made
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *QUANTITY_TYPES})

@@ -29,7 +29,7 @@ import json
 import math
 import re
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -65,8 +65,10 @@ class Case:
     index: int
     overrides: dict[str, Any]
 
-    @property
+    @cached_property
     def id(self) -> str:
+        """:func:`case_id` of the overrides, worked out once (the journal, the results table and the worker
+        each read it)."""
         return case_id(self.overrides)
 
     @property

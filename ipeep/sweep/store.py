@@ -132,7 +132,7 @@ class Journal:
             self.records[entry["id"]] = entry
 
     def _write(self, entries: Sequence[dict[str, Any]]) -> None:
-        text = "".join(json.dumps(_finite(e), sort_keys=True, allow_nan=False) + "\n" for e in entries)
+        text = "".join(_json_line(e) for e in entries)
         self._fh.seek(0, os.SEEK_END)
         self._fh.write(text.encode("utf-8"))
         self._fh.flush()
@@ -146,6 +146,15 @@ class Journal:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _json_line(entry: dict[str, Any]) -> str:
+    """One journal line: ``entry`` as JSON with sorted keys, NaN and infinity as null (:func:`_finite`, walked only
+    for an entry that holds one)."""
+    try:
+        return json.dumps(entry, sort_keys=True, allow_nan=False) + "\n"
+    except ValueError:
+        return json.dumps(_finite(entry), sort_keys=True, allow_nan=False) + "\n"
 
 
 def _finite(obj: Any) -> Any:

@@ -82,15 +82,15 @@ import ipeep.review.figures as figures
 jobs = pickle.loads(sys.stdin.buffer.read())
 pngs = [getattr(figures, draw)(*args) for draw, args in jobs]
 models = sorted(m for m in sys.modules if m.startswith(("ipeep.model", "ipeep.tpc.run", "ipeep.ride.comfort",
-                                                        "ipeep.io.loader", "yaml")))
+                                                        "ipeep.io.loader", "yaml", "pydantic")))
 print(len(pngs), all(p.startswith(b"\\x89PNG") for p in pngs), models)
 """
 
 
 def test_a_figure_process_draws_every_job_without_importing_the_models():
     """The jobs carry plain copies of the runs and ride results (plotted_run, plotted_ride): a process that
-    imports the drawing module unpickles and draws them all without loading a model (issue 17: so the review can
-    start it before anything else)."""
+    imports the drawing module unpickles and draws them all without loading a model or the schemas' validation
+    library (issue 17: so the review can start it before anything else, and its imports are matplotlib's)."""
     import pickle
     import subprocess
     import sys

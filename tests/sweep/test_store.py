@@ -32,6 +32,18 @@ def test_journal_reopens_with_its_records(tmp_path):
         assert j.records["case2"]["error"] == "retried"
 
 
+def test_non_finite_outputs_are_journaled_as_null(tmp_path):
+    path = tmp_path / "j.jsonl"
+    with Journal(path, "fp") as j:
+        j.append([record(1), record(2, outputs={"y": float("nan"), "z": [float("-inf"), 1.5]}), record(3)])
+    lines = path.read_text().splitlines()
+    assert "NaN" not in lines[2] and "Infinity" not in lines[2]
+    assert json.loads(lines[2])["outputs"] == {"y": None, "z": [None, 1.5]}
+    assert json.loads(lines[1])["outputs"] == {"y": 0.1} and json.loads(lines[3])["outputs"] == {"y": 0.30000000000000004}
+    with Journal(path, "fp") as j:
+        assert j.records["case2"]["outputs"] == {"y": None, "z": [None, 1.5]}
+
+
 def test_torn_last_line_is_cut_before_appending(tmp_path):
     path = tmp_path / "j.jsonl"
     with Journal(path, "fp") as j:
