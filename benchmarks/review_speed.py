@@ -32,6 +32,9 @@ from ipeep.report import write_report
 from ipeep.review.build import build_document
 from ipeep.review.process import review_study
 
+sys.path.insert(0, str(Path(__file__).parent))
+from machine import state  # noqa: E402
+
 TARGET_CLI_S = 2.5
 SPLIT = """
 import atexit, resource, sys
@@ -79,6 +82,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
         env["PYTHONPYCACHEPREFIX"] = str(Path(tmp) / "pycache")
+        print(state())
         time_cli(Path(tmp) / "warm-up", env)
         load_before = os.getloadavg()[0]
         cli = [time_cli(Path(tmp) / f"cli{k}", env) for k in range(args.repeat)]
@@ -94,6 +98,7 @@ def main() -> None:
             print(f"{rel:32s} median of {args.repeat}: total {med['total']:.2f} s CPU "
                   f"(load {med['load']:.2f}, models {med['models']:.2f}, report {med['report']:.2f}; "
                   f"load average {os.getloadavg()[0]:.1f})")
+        print(state())
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ Run: ``python benchmarks/sweep_throughput.py [--values N] [--repeat N]``
 from __future__ import annotations
 
 import argparse
-import os
+import sys
 import tempfile
 import time
 from collections.abc import Iterator
@@ -44,6 +44,9 @@ from ipeep.data import path as bundled
 from ipeep.sweep.executors import Executor, InProcessExecutor, PoolExecutor
 from ipeep.sweep.runner import run_sweep
 from ipeep.tpc import jit
+
+sys.path.insert(0, str(Path(__file__).parent))
+from machine import state  # noqa: E402
 
 TARGET_RUNS_PER_CPU_S = 200.0
 TARGET_BUSY = 0.9
@@ -178,16 +181,12 @@ def fork_server_cpu() -> float | None:
     return None if pid is None else _cpu_seconds(pid)
 
 
-def load() -> str:
-    return f"load average {', '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} cores"
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--values", type=int, default=12, help="values per axis of the dense plan")
     parser.add_argument("--repeat", type=int, default=3, help="sweeps timed per figure (the best is kept)")
     args = parser.parse_args()
-    print(load())
+    print(state())
     figures: dict[tuple[str, int], dict[str, Any]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
@@ -240,7 +239,7 @@ def main() -> None:
     print(f"target both cores busy on the small plan (runnable and balance >= {100 * TARGET_BUSY:.0f} %): runnable "
           f"{100 * small2['runnable']:.0f} %, balance {100 * small2['balance']:.0f} %, "
           f"on CPU {100 * small2['busy']:.0f} % ({'meets' if ok else 'MISSES'})")
-    print(load())
+    print(state())
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ from ipeep.tpc.run import simulate
 from ipeep.units import MILE_M
 
 sys.path.insert(0, str(Path(__file__).parent))
+from machine import state  # noqa: E402
 from sweep_throughput import TimedPool, best, dense_plan, measured, report  # noqa: E402
 
 LENGTHS_MI = (10, 50, 200, 1000, 5000)
@@ -104,12 +105,12 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--values", type=int, default=10)
     args = parser.parse_args()
-    print(f"load average {', '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} cores")
+    print(state())
     os.environ["IPEEP_JIT"] = "eager"
     jit.compile_now()
     route_scaling(args.repeats)
     sweep_scaling(args.values)
-    print(f"load average {', '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} cores")
+    print(state())
 
 
 if __name__ == "__main__":

@@ -34,6 +34,7 @@ import math
 import os
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -44,6 +45,9 @@ from ipeep.io.loader import load, parse
 from ipeep.tpc import jit
 from ipeep.tpc.run import DEFAULT_STEP_S, simulate
 
+sys.path.insert(0, str(Path(__file__).parent))
+from machine import state  # noqa: E402
+
 LENGTH_M = 160934.4
 LIMITS = [(0.0, 5000.0, 20.0), (5000.0, 80000.0, 40.0), (80000.0, 90000.0, 25.0), (90000.0, 155934.4, 40.0),
           (155934.4, LENGTH_M, 20.0)]
@@ -52,10 +56,6 @@ CURVE = (100000.0, 101000.0, 0.2)  # heading change [rad] over the curve: radius
 ALTRIOS_PYTHON = os.environ.get("IPEEP_ALTRIOS_PYTHON", "/work/bench-venv/bin/python")
 NEC_TARGET_MS = 2.0
 PEER_TARGET_RATIO = 0.2
-
-
-def load_average() -> str:
-    return f"load average {', '.join(f'{x:.2f}' for x in os.getloadavg())} on {os.cpu_count()} cores"
 
 
 def synthetic_corridor(start_m: float, end_m: float):
@@ -240,12 +240,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=21)
     args = parser.parse_args()
-    print(load_average())
+    print(state())
     os.environ["IPEEP_JIT"] = "eager"
     jit.compile_now()
     nec(args.repeats)
     peer(args.repeats)
-    print(load_average())
+    print(state())
 
 
 if __name__ == "__main__":

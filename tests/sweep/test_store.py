@@ -39,7 +39,7 @@ def test_non_finite_outputs_are_journaled_as_null(tmp_path):
     lines = path.read_text().splitlines()
     assert "NaN" not in lines[2] and "Infinity" not in lines[2]
     assert json.loads(lines[2])["outputs"] == {"y": None, "z": [None, 1.5]}
-    assert json.loads(lines[1])["outputs"] == {"y": 0.1} and json.loads(lines[3])["outputs"] == {"y": 0.30000000000000004}
+    assert [json.loads(lines[k])["outputs"] for k in (1, 3)] == [{"y": 0.1}, {"y": 3 * 0.1}]
     with Journal(path, "fp") as j:
         assert j.records["case2"]["outputs"] == {"y": None, "z": [None, 1.5]}
 
