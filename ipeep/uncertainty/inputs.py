@@ -308,15 +308,13 @@ def estimate_marks(text: str) -> set[tuple]:
 # ------------------------------------------------------------------------------------------------ kinds
 @cache
 def _validator_kinds() -> dict[int, str]:
-    """id of each quantity type's validator (``ipeep.units.Mass`` ...) -> its kind (``"mass"``)."""
+    """id of each quantity type's validator (``ipeep.units.Mass`` ...) -> its kind (``"mass"``), for every type
+    of :data:`ipeep.units.QUANTITY_TYPES`."""
     from ipeep import units
 
     out = {}
-    for name in dir(units):
-        obj = getattr(units, name)
-        kind = re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
-        if typing.get_origin(obj) is typing.Annotated and kind in units.KINDS:
-            out.update({id(meta): kind for meta in obj.__metadata__})
+    for name, kind in units.QUANTITY_TYPES.items():
+        out.update({id(meta): kind for meta in getattr(units, name).__metadata__})
     return out
 
 
