@@ -3,7 +3,8 @@
 1. Run time against route length, 10 to 5,000 miles: a synthetic corridor repeating a 10-mile pattern (two
    speed restrictions, a 1 % grade, a curve with its appendix-B speed, electrified throughout) with a stop every
    50 miles, run by the bundled Metroliner with the compiled kernels (curve restrictions computed beforehand,
-   so the figure is the TPC's). The cost per node should stay flat: the run is linear in the route's length.
+   so the figure is the TPC's), each length ``--repeats`` times (the median CPU time is kept). The cost per
+   node should stay flat: the run is linear in the route's length.
 2. Sweep throughput with 1 and 2 pool workers on the dense NEC plan of ``benchmarks/sweep_throughput.py``
    (warm pool): runs per second of wall time and per CPU-second of the sweep's processes.
 
@@ -66,7 +67,7 @@ def route_scaling(repeats: int) -> None:
         limits = curve_restrictions(train, route)
         simulate(train, route, restrictions=limits)
         times = []
-        for _ in range(max(3, repeats if miles <= 200 else repeats // 4)):
+        for _ in range(repeats):  # the same count at every length: medians of three long runs made the ratio swing
             t0 = time.process_time()  # CPU time: a shared machine inflates wall time more
             run = simulate(train, route, restrictions=limits)
             times.append(time.process_time() - t0)
