@@ -620,6 +620,13 @@ def flange_trials(c: Constants) -> dict:
     return {first: (terms[first], *(terms[k] for k in FLANGE_ORDER if k != first)) for first in FLANGE_ORDER}
 
 
+def _wheel_room(fx: float, fy: float, capacity: float) -> float:
+    """The factor [-] on a wheel's creep forces ``fx``, ``fy`` [N] that keeps their resultant within the wheel's
+    adhesion (``capacity`` [N]); one wheel of :func:`adhesion_scale`, on floats, with the same operations."""
+    demand = math.sqrt(fx * fx + fy * fy)
+    return capacity / demand if demand > capacity else 1.0
+
+
 def _axle_room(creep: float, grav: float, capacity: float) -> float:
     """The factor [-] on an axle's lateral creep forces that keeps them with the gravitational stiffness force within
     the axle's adhesion :math:`\\mu W` (``capacity`` [N]); one axle of :func:`adhesion_scale`, on floats, with the
@@ -641,7 +648,8 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
     :func:`adhesion_scale`, :func:`settled` and :func:`next_scale`, written out on local floats with the same
     IEEE operations in the same order (and Python's ``min``/``max`` semantics), so that one problem solved here and
     the same problem in a batch on numpy columns agree bit for bit (the test suite checks it); one step costs a
-    few hundred float operations and no function call. Creep coefficients are scaled until
+    few hundred float operations and, for the adhesion limits, one call per wheel and axle (:func:`_wheel_room`,
+    :func:`_axle_room`). Creep coefficients are scaled until
 
     .. math:: \\sqrt{F_x^2 + F_y^2} \\le \\mu N \\ \\text{(each wheel)}, \\qquad
               \\left|\\sum F_y + (N_o - N_i)\\lambda + W\\lambda x_a / a_1\\right| \\le \\mu W \\ \\text{(each axle)}.
@@ -686,7 +694,7 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
     yaw, lam, wheel_radius, a1 = c.yaw_creep, c.lam, c.r0, c.a1
     u00, u01, u10, u11, v00, v01, v10, v11 = c.coupling
     wheel, axle = mode != "axle", mode != "wheel"
-    tolerance, nan, sqrt = ADHESION_TOLERANCE, math.nan, math.sqrt
+    tolerance, nan = ADHESION_TOLERANCE, math.nan
     s0 = s1 = s2 = s3 = p0 = p1 = p2 = p3 = 1.0
     first = (0, 0)
     iteration = 0
@@ -741,23 +749,9 @@ def iterate_one(c: Constants, p: Problem, mode: str, trials: dict, max_iteration
         rear = lam * x2 / wheel_radius - rolling
         n0 = n1 = n2 = n3 = 1.0
         fy0, fy1, fy2, fy3 = f22_0 * psi1, f22_1 * psi1, f22_2 * psi2, f22_3 * psi2
-        if wheel:
-            fx = f11_0 * front  # the outer wheel's creepage is -front: the same square
-            demand = sqrt(fx * fx + fy0 * fy0)
-            if demand > cap0:
-                n0 = cap0 / demand
-            fx = f11_1 * front
-            demand = sqrt(fx * fx + fy1 * fy1)
-            if demand > cap1:
-                n1 = cap1 / demand
-            fx = f11_2 * rear
-            demand = sqrt(fx * fx + fy2 * fy2)
-            if demand > cap2:
-                n2 = cap2 / demand
-            fx = f11_3 * rear
-            demand = sqrt(fx * fx + fy3 * fy3)
-            if demand > cap3:
-                n3 = cap3 / demand
+        if wheel:  # the outer wheels' creepage is -front (-rear): the same square
+            n0, n1 = _wheel_room(f11_0 * front, fy0, cap0), _wheel_room(f11_1 * front, fy1, cap1)
+            n2, n3 = _wheel_room(f11_2 * rear, fy2, cap2), _wheel_room(f11_3 * rear, fy3, cap3)
         if axle:
             room = _axle_room(fy0 + fy1, transfer1 * lam + stiff1 * lam * x1 / a1, axle_cap1)
             if room < n0:
