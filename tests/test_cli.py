@@ -128,6 +128,19 @@ def test_packages_export_lazily_and_consistently():
         assert all(getattr(mod, name) is not None for name in mod.__all__)
 
 
+def test_a_run_does_not_load_numpy_masked_arrays():
+    """``np.unique`` imports numpy.ma on first use (a tenth of a cold ``ipeep run``): a run sorts its grid bounds
+    and the electrification's section ends with ``ipeep.restrictions.sorted_unique`` instead."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from ipeep.cli import main; sys.argv = ['ipeep', 'run', 'metroliner', "
+            "'nec-washington-new-york']\ntry:\n    main()\nexcept SystemExit:\n    pass\n"
+            "sys.stderr.write('masked ' + str('numpy.ma' in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert "masked False" in proc.stderr, proc.stderr[-2000:]
+
+
 def test_examples_json_and_bundled_sweep_names(tmp_path):
     out = tmp_path / "examples.json"
     assert runner.invoke(app, ["examples", "--json", str(out)]).exit_code == 0

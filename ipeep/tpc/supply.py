@@ -30,6 +30,7 @@ import numpy as np
 
 from ipeep.model.corridor import Corridor, Station
 from ipeep.model.trainset import PropulsionType, Trainset
+from ipeep.restrictions import sorted_unique
 
 DEFAULT_RECEPTIVITY = 1.0
 """Receptivity [-] of a section that states none: figure A-3 credits all regenerated energy to the supply."""
@@ -100,7 +101,7 @@ class Sections:
     def of(cls, corridor: Corridor) -> Sections:
         """The sections of ``corridor`` (:func:`_section_index` at every end and inside every interval)."""
         sections = corridor.electrification
-        ends = np.unique(np.array([x for e in sections for x in (e.start, e.end)], dtype=float))
+        ends = sorted_unique(np.array([x for e in sections for x in (e.start, e.end)], dtype=float))
         inside = (np.concatenate(([ends[0] - 1.0], 0.5 * (ends[:-1] + ends[1:]), [ends[-1] + 1.0])) if ends.size
                   else np.zeros(1))
         r = [DEFAULT_RECEPTIVITY if e.receptivity is None else e.receptivity for e in sections]
