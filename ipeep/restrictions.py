@@ -40,10 +40,16 @@ def milepost(position_m: float) -> str:
     return f"mile {position_m / MILE_M:.2f} ({position_m:.0f} m)"
 
 
+def limits_table(restrictions: Sequence[SpeedRestriction]) -> np.ndarray:
+    """The restrictions as the rows of a float array, shape (n, 3): start [m], end [m], speed [m/s]."""
+    return np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).reshape(-1, 3)
+
+
 def least_limits(mids: np.ndarray, restrictions: Sequence[SpeedRestriction], length_m: float) -> np.ndarray:
     """The least restriction over each interval (by its midpoint ``mids``, increasing) [m/s], each restriction
     held ``length_m`` beyond its end (a train's tail)."""
-    limits = np.array([(r.start_m, r.end_m + length_m, r.speed_m_per_s) for r in restrictions]).reshape(-1, 3)
+    limits = limits_table(restrictions)
+    limits[:, 1] += length_m
     first = np.searchsorted(mids, limits[:, 0], side="right")
     stop = np.searchsorted(mids, limits[:, 1], side="left")
     caps = np.full(mids.shape, np.inf)

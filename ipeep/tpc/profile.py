@@ -32,7 +32,7 @@ import numpy as np
 
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
-from ipeep.restrictions import SpeedRestriction, least_limits, milepost, sorted_unique
+from ipeep.restrictions import SpeedRestriction, least_limits, limits_table, milepost, sorted_unique
 
 
 def place(position_m: float, stations: Sequence[tuple[str, float]] = ()) -> str:
@@ -327,7 +327,7 @@ def _apart(extra: np.ndarray, nodes: np.ndarray) -> np.ndarray:
 
 
 def check_restrictions(restrictions: Sequence[SpeedRestriction], stops: Sequence[tuple[str, float]],
-                       stations: Sequence[tuple[str, float]] = ()) -> None:
+                       stations: Sequence[tuple[str, float]] = (), *, table: np.ndarray | None = None) -> None:
     """Refuse restrictions that no train can obey: zero speed, zero or negative length, not finite.
 
     Parameters
@@ -338,13 +338,15 @@ def check_restrictions(restrictions: Sequence[SpeedRestriction], stops: Sequence
         Name and position [m] of each stop (a zero-speed zone around one is named as such).
     stations : sequence of (str, float)
         Name and position [m] of every station, for naming the place in the message.
+    table : numpy.ndarray, optional
+        :func:`ipeep.restrictions.limits_table` of ``restrictions``, when the caller has it.
 
     Raises
     ------
     InputError
         Naming the restriction's reason and its place (milepost and nearest station).
     """
-    table = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).reshape(-1, 3)
+    table = limits_table(restrictions) if table is None else table
     if np.isfinite(table).all() and (table[:, 1] > table[:, 0]).all() and (table[:, 2] > 0).all():
         return  # all obeyable (the common case); otherwise name the first that is not
     for r in restrictions:

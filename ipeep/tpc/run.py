@@ -37,7 +37,7 @@ import numpy as np
 from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
-from ipeep.restrictions import SpeedRestriction
+from ipeep.restrictions import SpeedRestriction, limits_table
 from ipeep.tpc import jit
 from ipeep.tpc.capability import LevelCurves, capability
 from ipeep.tpc.integrate import envelope, forward, insert_brake_starts
@@ -414,10 +414,11 @@ class _Setup:
         self.passed = route.passed
         _check_supply(trainset, corridor, self.start_m, self.end_m)
         merged = _civil(trainset, corridor, route.civil) + list(restrictions)
+        table = limits_table(merged)  # for the check, the highest limit and the grids' key
         self.station_places = route.station_places
-        check_restrictions(merged, route.stop_places, self.station_places)
+        check_restrictions(merged, route.stop_places, self.station_places, table=table)
         self.restrictions = merged
-        top = max(r.speed_m_per_s for r in merged)
+        top = float(table[:, 2].max())
         self.voltage_factor = voltage_factor(trainset, corridor, self.start_m, self.end_m)
         self.cap = capability(
             trainset, load_factor, top_speed_m_per_s=top * 1.05,
@@ -426,7 +427,7 @@ class _Setup:
             voltage_factor=self.voltage_factor)
         length = self.cap.length_m
         start_accel = min(self.cap.max_acceleration_m_per_s2, float(self.cap.tractive[0]) / self.cap.effective_mass_kg)
-        plain, refined = route.uniform_grids(merged, length, step_s, refine)
+        plain, refined = route.uniform_grids(merged, length, step_s, refine, table)
         self.nodes, self.caps = stop_grid(plain, refined, route.stop_positions, step_s, start_accel,
                                           self.cap.service_deceleration_m_per_s2)
         self.grade_n, self.curve_n = self.profile_forces(self.nodes)
@@ -686,11 +687,13 @@ class _Route:
         return found
 
     def uniform_grids(self, restrictions: Sequence[SpeedRestriction], length_m: float, step_s: float,
-                      refine: tuple[tuple[float, float, int], ...]) -> tuple[Any, Any]:
+                      refine: tuple[tuple[float, float, int], ...], table: np.ndarray | None = None
+                      ) -> tuple[Any, Any]:
         """:func:`~ipeep.tpc.profile.uniform_grids` of this route for these restrictions (all of them, civil and
-        train-dependent), train length [m], step [s] and refinements."""
+        train-dependent; ``table`` their :func:`~ipeep.restrictions.limits_table` if the caller has it), train
+        length [m], step [s] and refinements."""
         # the limits' bytes: a key cheap to hash (a tuple of tuples of floats hashes every float at each lookup)
-        limits = np.array([(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions], dtype=float).tobytes()
+        limits = (limits_table(restrictions) if table is None else table).tobytes()
         key = (limits, length_m, step_s, refine)
 
         def build() -> tuple[Any, Any]:
