@@ -834,8 +834,7 @@ class TruckModel:
         loads = body_loads(self.params, radius, cant, speed, wind_pressure_pa=wind_pressure_pa,
                            buff_force_n=buff_force_n, active_roll_rad=active_roll_rad)
         c = self.constants
-        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, loads.truck_load, loads.truck_lateral_n,  # _LOAD_COLUMNS
-                       loads.carbody_lateral_n, loads.wind_n, loads.buff_lateral_n, loads.wheelset_lateral_n, radius,
+        p = eq.problem(eq.SCALAR, c, loads.wheel_normal_n, *(getattr(loads, name) for name in _LOAD_COLUMNS), radius,
                        yaw_torque_nm, gravitational_stiffness)
         iterations, w, scale, config = self._iterate_one(p, adhesion_limit, radius, speed)
         out = eq.outputs(eq.SCALAR, c, p, w, scale, config[0], config[1])
