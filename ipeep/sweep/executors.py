@@ -36,9 +36,10 @@ CHUNKS_PER_WORKER = 8
 shorter than :data:`MIN_CHUNK`): enough that the last chunks leave little tail."""
 MAX_CHUNK = 64
 MIN_CHUNK = 2
-"""Cases per chunk at least, once a plan has that many for every worker twice over: a chunk's round trip costs
-the parent about 0.5 ms of CPU on this machine (submitting, the pool's threads, its result, a journal append),
-a sixth of a case; a smaller plan runs in chunks of one case, spread over every worker."""
+"""Cases per chunk at least, once a plan has that many for every worker twice over: each chunk costs the parent
+its pipe messages (about 40 us of CPU, :class:`PoolExecutor`) and a journal append with its fsync (about 0.1 ms);
+a smaller plan runs in chunks of one case, spread over every worker. (Chunks of one and of two cases measured
+within noise of each other on the bundled NEC plan.)"""
 CLOSE_TIMEOUT_S = 60.0
 """How long :meth:`PoolExecutor.close` lets its workers finish the chunks they hold before it terminates them [s]."""
 PRELOAD = ("ipeep.sweep.preload",)
