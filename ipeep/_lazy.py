@@ -18,14 +18,16 @@ def lazy_exports(package: str, modules: dict[str, tuple[str, ...]]) \
     package : str
         The package's ``__name__``.
     modules : dict
-        Submodule name (relative) -> the public names it provides.
+        Submodule name (relative, or absolute from ``ipeep.``: a lower package's names offered here too) -> the
+        public names it provides.
     """
     where = {name: module for module, names in modules.items() for name in names}
 
     def __getattr__(name: str) -> Any:
         if name not in where:
             raise AttributeError(f"module {package!r} has no attribute {name!r}")
-        value = getattr(import_module(f"{package}.{where[name]}"), name)
+        module = where[name]
+        value = getattr(import_module(module if module.startswith("ipeep.") else f"{package}.{module}"), name)
         setattr(sys.modules[package], name, value)  # later lookups are ordinary attribute reads
         return value
 

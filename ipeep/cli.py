@@ -120,7 +120,7 @@ def schema(kind: Annotated[str, typer.Argument(help="trainset, corridor, study, 
     kinds = input_kinds()
     if kind not in kinds:
         raise InputError(f"unknown kind {kind!r}; expected one of {', '.join(kinds)}")
-    from ipeep.uncertainty.inputs import UNCERTAIN_QUANTITY_SCHEMA
+    from ipeep.model.uncertain import UNCERTAIN_QUANTITY_SCHEMA
 
     document = kinds[kind].model_json_schema()
     document.setdefault("$defs", {})["UncertainQuantity"] = UNCERTAIN_QUANTITY_SCHEMA

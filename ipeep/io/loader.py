@@ -267,7 +267,7 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
         File name for the messages.
     nominal : bool
         Replace each uncertain quantity (``{value: ..., uncertainty: ...}``) by its nominal value first
-        (:func:`ipeep.uncertainty.inputs.nominal_document`); False skips that walk for a document known to hold
+        (:func:`ipeep.model.uncertain.nominal_document`); False skips that walk for a document known to hold
         none (e.g. one dumped from a validated model, with plain values set in it).
 
     Raises
@@ -285,7 +285,7 @@ def parse(data: dict[str, Any], model: type[BaseModel] | None = None, *, file: s
             raise InputError(f"unknown kind {kind!r}{hint}; expected one of {', '.join(kinds)}",
                              field="kind", file=file)
         model = input_model(kind)
-    from ipeep.uncertainty.inputs import nominal_document
+    from ipeep.model.uncertain import nominal_document
 
     try:
         return model.model_validate(nominal_document(data) if nominal else data)
@@ -393,7 +393,7 @@ def load(path: str | Path, model: type[BaseModel] | None = None) -> BaseModel:
     -------
     pydantic model
         The validated object, SI floats inside (an uncertain quantity, ``{value: ..., uncertainty: ...}``,
-        holds its nominal value; :mod:`ipeep.uncertainty.inputs` keeps the uncertainty). Relative file
+        holds its nominal value; :mod:`ipeep.model.uncertain` keeps the uncertainty). Relative file
         references inside a study are resolved by :func:`ipeep.io.study.load_study`.
     """
     path = find_input(path, bundled_folder(model))
@@ -419,7 +419,7 @@ def load_from_bytes(content: bytes, path: str | Path, model: type[BaseModel] | N
     """
     data = document_from_bytes(content, path)
     obj = parse(data, model, file=str(path))
-    from ipeep.uncertainty.inputs import check_stated_uncertainties
+    from ipeep.model.uncertain import check_stated_uncertainties
 
     check_stated_uncertainties(data, obj, file=str(path))
     return obj

@@ -11,9 +11,9 @@ from collections.abc import Callable
 from typing import Any
 
 from ipeep.io.output import png_bytes
+from ipeep.model.uncertain import DEFAULT_RANGES, UncertainInput
 from ipeep.report.document import Figure, MatrixCell, MatrixRow, ReportDocument, Section, Table
 from ipeep.uncertainty.draws import measure_key
-from ipeep.uncertainty.inputs import DEFAULT_RANGES, UncertainInput
 from ipeep.uncertainty.summary import INTERVAL, LEVEL, SENSITIVITY_TARGETS, TOP_INPUTS, UncertaintySummary, draw_rows
 
 SOURCE_OF_PATRONAGE = measure_key("Run time (stops included)")

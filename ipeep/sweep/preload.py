@@ -26,9 +26,9 @@ from __future__ import annotations
 import gc
 
 import ipeep.economics.study  # noqa: F401 - each imported for its side effect: loaded once, before workers fork
+import ipeep.model.uncertain  # noqa: F401
 import ipeep.sweep.cases  # noqa: F401
 import ipeep.tpc.run  # noqa: F401
-import ipeep.uncertainty.inputs  # noqa: F401
 from ipeep.curves import curve_restrictions  # noqa: F401 - the lazy package loads its table module here
 from ipeep.economics.prices import available_indices, price_index
 from ipeep.errors import InputError

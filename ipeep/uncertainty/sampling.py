@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from ipeep.io.study import LoadedStudy
-from ipeep.uncertainty.inputs import CORRIDOR_DEFAULTS, STUDY_DEFAULTS, UncertainInput, uncertain_inputs
+from ipeep.model.uncertain import CORRIDOR_DEFAULTS, STUDY_DEFAULTS, UncertainInput, uncertain_inputs
 
 
 @dataclass(frozen=True)
@@ -68,7 +68,7 @@ def study_inputs(loaded: LoadedStudy) -> StudyInputs:
         A malformed uncertainty entry in any of the files.
     """
     from ipeep.io.loader import load_document
-    from ipeep.uncertainty.inputs import nominal_document
+    from ipeep.model.uncertain import nominal_document
 
     files = [("study", loaded.path, loaded.study, STUDY_DEFAULTS),
              ("corridor", loaded.files["corridor"], loaded.corridor, CORRIDOR_DEFAULTS),
@@ -99,7 +99,7 @@ def merge_aliases(found: list[UncertainInput], document: dict) -> list[Uncertain
     found : list of UncertainInput
         The inputs of one document, in file order.
     document : dict
-        The nominal document (:func:`ipeep.uncertainty.inputs.nominal_document`), aliases shared as read.
+        The nominal document (:func:`ipeep.model.uncertain.nominal_document`), aliases shared as read.
     """
     def owner(path: tuple) -> tuple:
         target: Any = document

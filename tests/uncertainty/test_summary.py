@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from ipeep.model.uncertain import Distribution, UncertainInput
 from ipeep.uncertainty.draws import UncertaintyRun
-from ipeep.uncertainty.inputs import Distribution, UncertainInput
 from ipeep.uncertainty.sampling import Column, Design, StudyInputs
 from ipeep.uncertainty.summary import TOP_INPUTS, _rbd_fast, sensitivity
 

@@ -15,7 +15,7 @@ from ipeep.data import bundled_files
 from ipeep.errors import InputError
 from ipeep.io.loader import load, parse
 from ipeep.model import Trainset
-from ipeep.uncertainty.inputs import (
+from ipeep.model.uncertain import (
     Distribution,
     estimate_marks,
     nominal_document,
