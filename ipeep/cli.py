@@ -30,7 +30,7 @@ COMMAND_MODULES = {
     "curve-speeds": "ipeep.curves.cli",
     "curving": "ipeep.curving.cli",
     "ride": "ipeep.ride.cli",
-    "cost": "ipeep.economics.cli",
+    "cost": "ipeep.review.cost_cli",
     "check": "ipeep.criteria.cli",
     "sweep": "ipeep.sweep.cli",
     "import": "ipeep.imports",

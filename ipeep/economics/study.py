@@ -1,7 +1,7 @@
 """Demand, fleet and life-cycle cost of every trainset of a study (sec. 2.2: figure 2-1, cost branch).
 
 The train performance figures (run time, energy or fuel per trip) come in as plain numbers, so this module
-needs no simulator; :mod:`ipeep.economics.cli` runs the simulator and passes them on.
+needs no simulator; :mod:`ipeep.review.cost_cli` (``ipeep cost``) runs the simulator and passes them on.
 """
 
 from __future__ import annotations

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import jinja2
 
-from ipeep.io.export import review_workbook_bytes
 from ipeep.io.output import json_bytes, write_folder_atomic
 from ipeep.report.document import ReportDocument
+from ipeep.report.workbook import review_workbook_bytes
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 

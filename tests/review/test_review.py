@@ -282,7 +282,7 @@ def test_matrix_cells_carry_the_number_and_unit_behind_the_text(reviewed):
 def test_review_workbook_has_a_sheet_per_section(reviewed, tmp_path):
     import openpyxl
 
-    from ipeep.io.export import review_sheets, review_workbook_bytes
+    from ipeep.report.workbook import review_sheets, review_workbook_bytes
 
     _, review, doc = reviewed
     sheets, titles = review_sheets(doc)

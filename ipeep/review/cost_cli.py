@@ -1,4 +1,5 @@
-"""``ipeep cost STUDY``: patronage, fleet and life-cycle cost of every trainset of a study (sec. 2.4, 2.8)."""
+"""``ipeep cost STUDY``: patronage, fleet and life-cycle cost of every trainset of a study (sec. 2.4, 2.8), the cost
+branch of the review process (figure 2-1) run alone."""
 
 from __future__ import annotations
 
