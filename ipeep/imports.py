@@ -48,7 +48,8 @@ def import_command(
     start: Annotated[str | None, typer.Option("--from", help="OSM: route start (station name, 'lat,lon', "
                                                              "'node:ID')")] = None,
     end: Annotated[str | None, typer.Option("--to", help="OSM: route end")] = None,
-    window: Annotated[float | None, typer.Option("--window", help="OSM: curvature smoothing window [m]")] = None,
+    window: Annotated[float | None, typer.Option("--window", help="OSM: curvature smoothing window [m] (default "
+                                                                  "60, at most 1000)")] = None,
     clipped: Annotated[bool, typer.Option("--clipped", help="OSM: the file is an extract whose ways run past its "
                                                             "edge; cut them at the missing nodes")] = False,
     units: UnitsOption = "us",

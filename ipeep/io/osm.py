@@ -54,6 +54,8 @@ LICENSE = "ODbL 1.0 (data (c) OpenStreetMap contributors, openstreetmap.org/copy
 ELLIPSOID = "WGS84"
 """The ellipsoid of OSM's coordinates, on which distances and headings are measured (geodesics, Karney 2013)."""
 DEFAULT_WINDOW_M = 60.0
+MAX_WINDOW_M = 1000.0
+"""Longest curvature smoothing window [m] accepted: a longer one would smooth whole curves away."""
 MAX_RADIUS_M = 5000.0
 """Flatter than this (smoothed) is tangent track."""
 MIN_TURN_DEG = 0.5
@@ -232,6 +234,19 @@ def _geod() -> Any:
     return Geod(ellps=ELLIPSOID)
 
 
+def check_window(window_m: Any, field: str = "--window") -> float:
+    """The curvature smoothing window [m] if it is a finite length in (0, :data:`MAX_WINDOW_M`], else refused
+    naming ``field``."""
+    try:
+        value = float(window_m)
+    except (TypeError, ValueError):
+        raise InputError(f"smoothing window {window_m!r} is not a number of metres", field=field) from None
+    if not (math.isfinite(value) and 0 < value <= MAX_WINDOW_M):
+        raise InputError(f"smoothing window {value:g} m must be a finite length above 0 m and at most "
+                         f"{MAX_WINDOW_M:g} m", field=field)
+    return value
+
+
 def curvature_profile(lon: np.ndarray, lat: np.ndarray, window_m: float = DEFAULT_WINDOW_M
                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Distances along a polyline and its window-smoothed signed curvature.
@@ -253,8 +268,7 @@ def curvature_profile(lon: np.ndarray, lat: np.ndarray, window_m: float = DEFAUL
     -----
     .. math:: \\kappa_w(s) = \\frac{\\theta(s + w/2) - \\theta(s - w/2)}{w}
     """
-    if window_m <= 0:
-        raise InputError(f"smoothing window {window_m:g} m must be positive", field="window")
+    check_window(window_m)
     dist, heading = _distance_heading(lon[:-1], lat[:-1], lon[1:], lat[1:])
     s_nodes = np.concatenate([[0.0], np.cumsum(dist)])
     s_mid = (s_nodes[:-1] + s_nodes[1:]) / 2
@@ -676,6 +690,7 @@ def import_route(path: str | Path, start: str, end: str, *, window_m: float = DE
         points, a route mixing gauges.
     """
     file = str(path)
+    window_m = check_window(window_m)
     rail = read_osm(path, clipped=clipped)
     graph_nodes = {n for _, _, refs in rail.ways for n in refs}
     a, a_name = _endpoint(start, rail, graph_nodes, file, "--from")

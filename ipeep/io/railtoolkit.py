@@ -358,8 +358,19 @@ def import_rolling_stock(path: str | Path, train_id: str | None = None,
     where = f"{unit_at}.tractive_effort"
     if not isinstance(effort, list) or any(not isinstance(r, list) or len(r) != 2 for r in effort):
         raise InputError("expected a list of [speed km/h, force N] pairs", field=where, file=file)
-    pairs = [(number(s, f"{where}.{i}.0", file), number(f, f"{where}.{i}.1", file)) for i, (s, f) in enumerate(effort)]
+    if len(effort) < 2:
+        raise InputError(f"expected at least two [speed km/h, force N] pairs, got {len(effort)}", field=where,
+                         file=file)
+    pairs = [(number(s, f"{where}.{i}.0", file, nonnegative=True), number(f, f"{where}.{i}.1", file, nonnegative=True))
+             for i, (s, f) in enumerate(effort)]
+    for i in range(1, len(pairs)):
+        if pairs[i][0] <= pairs[i - 1][0]:
+            raise InputError(f"speeds must increase: {pairs[i][0]:g} km/h does not follow {pairs[i - 1][0]:g} km/h",
+                             field=f"{where}.{i}.0", file=file)
     rated_power = max(s / 3.6 * f for s, f in pairs)
+    if not rated_power > 0:
+        raise InputError("the table gives no tractive power (speed x force is 0 at every entry): it needs at least "
+                         "one entry with a positive speed and force", field=where, file=file)
     if "a_braking" in unit:
         decel = abs(number(unit["a_braking"], f"{unit_at}.a_braking", file))
         if decel == 0:

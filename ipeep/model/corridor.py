@@ -5,6 +5,7 @@ Positions are distances along the route from its origin, increasing toward the d
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import Field, model_validator
@@ -13,6 +14,8 @@ from ipeep.errors import InputError
 from ipeep.model.base import MAX_COUNT, Spec
 from ipeep.model.criteria import Generation, NoiseLimit
 from ipeep.units import (
+    CHORD_FT,
+    FOOT_M,
     Angle,
     Damping,
     Distance,
@@ -29,6 +32,9 @@ from ipeep.units import (
     degree_of_curve_to_radius,
     radius_to_degree_of_curve,
 )
+
+HALF_CHORD_M = 0.5 * CHORD_FT * FOOT_M
+"""Half the 100-ft chord [m]: the degree-of-curve definition needs a radius above it (and a degree below 180)."""
 
 
 class Station(Spec):
@@ -85,8 +91,14 @@ class Curve(Section):
     def _curvature(self) -> Curve:
         if (self.degree is None) == (self.radius is None):
             raise InputError("give exactly one of degree (of curve) or radius")
+        if self.degree is not None and self.degree >= math.pi:
+            raise InputError(f"degree of curve {math.degrees(self.degree):g} deg must be below 180 deg (100-ft chord "
+                             "definition)", field="degree")
+        if self.radius is not None and self.radius <= HALF_CHORD_M:
+            raise InputError(f"radius {self.radius:g} m must exceed {HALF_CHORD_M:g} m (half the 100-ft chord of the "
+                             "degree-of-curve definition)", field="radius")
         if self.spiral_in > self.start:
-            raise InputError("the entry spiral starts before the route origin")
+            raise InputError("the entry spiral starts before the route origin", field="spiral_in")
         return self
 
     @property
@@ -217,20 +229,26 @@ class Corridor(Spec):
                                      "which is not a station of the corridor", field=f"schedule_targets.{i}.{end_name}")
         end = self.route_length_m
         if positions[-1] > end:
-            raise InputError(f"station {self.stations[-1].name!r} lies beyond the route length")
-        _no_overlap([s.extent for s in self.curves], "curves (including spirals)")
-        _no_overlap([(g.start, g.end) for g in self.grades], "grades")
+            raise InputError(f"station {self.stations[-1].name!r} at {positions[-1]:g} m lies beyond the route "
+                             f"length {end:g} m", field=f"stations.{len(positions) - 1}.position")
+        _no_overlap([s.extent for s in self.curves], "curves (including spirals)", "curves")
+        _no_overlap([(g.start, g.end) for g in self.grades], "grades", "grades")
         if self.grades and self.elevation:
-            raise InputError("give grades or elevation points, not both")
+            raise InputError("give grades or elevation points, not both", field="elevation")
         elev = [p.position for p in self.elevation]
         for i in range(1, len(elev)):
             if elev[i] <= elev[i - 1]:
-                raise InputError(f"elevation points out of order at entry {i}")
+                raise InputError(f"elevation points out of order: {elev[i]:g} m does not lie beyond "
+                                 f"{elev[i - 1]:g} m", field=f"elevation.{i}.position")
         for group in ("speed_limits", "grades", "curves", "electrification", "signalling"):
-            for item in getattr(self, group):
+            for i, item in enumerate(getattr(self, group)):
                 if item.end > end + 1e-6:
                     raise InputError(f"{group} entry from {item.start:g} m to {item.end:g} m runs past the "
-                                     f"route end at {end:g} m")
+                                     f"route end at {end:g} m", field=f"{group}.{i}.end")
+        low, high = self.min_temperature, self.max_temperature
+        if low is not None and high is not None and low > high:
+            raise InputError(f"min_temperature ({low - 273.15:g} degC) lies above max_temperature "
+                             f"({high - 273.15:g} degC)", field="min_temperature")
         return self
 
     @property
@@ -242,8 +260,11 @@ class Corridor(Spec):
         return bool(self.electrification)
 
 
-def _no_overlap(spans: list[tuple[float, float]], what: str) -> None:
-    ordered = sorted(spans)
-    for (a0, a1), (b0, b1) in zip(ordered, ordered[1:], strict=False):
+def _no_overlap(spans: list[tuple[float, float]], what: str, group: str) -> None:
+    """Refuse overlapping spans, naming the later-starting entry of the first overlapping pair (``group.N``)."""
+    order = sorted(range(len(spans)), key=lambda i: spans[i])
+    for i, j in zip(order, order[1:], strict=False):
+        (a0, a1), (b0, b1) = spans[i], spans[j]
         if b0 < a1 - 1e-9:
-            raise InputError(f"{what} overlap: [{a0:g}, {a1:g}] m and [{b0:g}, {b1:g}] m")
+            raise InputError(f"{what} overlap: [{a0:g}, {a1:g}] m (entry {i + 1}) and [{b0:g}, {b1:g}] m",
+                             field=f"{group}.{j}")
