@@ -32,7 +32,8 @@ class Problem:
 
 _SINGULAR = {"axes": "axis", "consist": "consist entry", "entries": "entry", "values": "value",
              "candidates": "candidate", "stations": "station", "curves": "curve", "grades": "grade",
-             "speed_limits": "speed limit", "points": "point", "files": "file"}
+             "speed_limits": "speed limit", "points": "point", "files": "file",
+             "points_of_interest": "point of interest"}
 
 
 def item_labels(field: str) -> str:

@@ -69,19 +69,34 @@ def import_command(
     for target in targets:
         claim_output_file(target)
     results = [import_one(fmt, path, start=start, end=end, window=window, clipped=clipped) for path in files]
+    texts = [result.to_yaml() for result in results]
+    lines = [_summary(path, target, result, units)
+             for path, target, result in zip(files, targets, results, strict=True)]
+    with console.capture():  # the printed lines pass the console's checks (finite numbers) before anything is written
+        _print(lines)
     written = []
-    for path, target, result in zip(files, targets, results, strict=True):
-        write_text_atomic(target, result.to_yaml())
+    for path, target, result, text in zip(files, targets, results, texts, strict=True):
+        write_text_atomic(target, text)
         model = result.model
-        size = (display(model.route_length_m, "distance", units) if hasattr(model, "route_length_m")
-                else display(model.mass_kg(), "mass", units))
-        console.print(f"{path} -> {target}: {model.kind} {model.name!r}, {size}", highlight=False)
-        for note in result.notes:
-            console.print(f"  note: {note}", highlight=False, markup=False)
         written.append({"source": str(path), "output": str(target), "kind": model.kind, "name": model.name,
                         "notes": list(result.notes)})
+    _print(lines)
     if json_path is not None:
         write_json_atomic(json_path, {"format": fmt.value, "files": written})
+
+
+def _summary(path: Path, target: Path, result: Imported, units: str) -> list[str]:
+    """The lines printed for one imported file: what it became, then its conversion notes."""
+    model = result.model
+    size = (display(model.route_length_m, "distance", units) if hasattr(model, "route_length_m")
+            else display(model.mass_kg(), "mass", units))
+    return [f"{path} -> {target}: {model.kind} {model.name!r}, {size}", *(f"  note: {n}" for n in result.notes)]
+
+
+def _print(lines: list[list[str]]) -> None:
+    for group in lines:
+        for line in group:
+            console.print(line, highlight=False, markup=False)
 
 
 def register(app: typer.Typer) -> None:

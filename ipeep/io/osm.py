@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import re
 from collections import defaultdict
 from dataclasses import dataclass, field
 from functools import cache
@@ -403,13 +404,18 @@ def _endpoint(spec: str, rail: OsmRail, graph_nodes: set[int], file: str, which:
             raise InputError(f"node {nid} is not on a railway=rail way of the file", field=which, file=file)
         return nid, f"node {nid}"
     parts = text.split(",")
+    coordinates = None
     if len(parts) == 2:
         try:
-            lat, lon = float(parts[0]), float(parts[1])
+            coordinates = float(parts[0]), float(parts[1])
         except ValueError:
-            lat = lon = math.nan
-        if math.isfinite(lat) and math.isfinite(lon):
-            return _nearest(lon, lat, rail, graph_nodes), f"{lat:.6f},{lon:.6f}"
+            pass  # not numbers: a station name with a comma
+    if coordinates is not None:
+        lat, lon = coordinates
+        if not (-90.0 <= lat <= 90.0 and -180.0 <= lon <= 180.0):  # NaN fails too
+            raise InputError(f"{spec!r} is not a position: 'lat,lon' needs a finite latitude in [-90, 90] and "
+                             "longitude in [-180, 180] degrees", field=which, file=file)
+        return _nearest(lon, lat, rail, graph_nodes), f"{lat:.6f},{lon:.6f}"
     matches = [v for v in rail.stations.values() if v[0].casefold() == text.casefold()]
     if not matches:
         names = sorted({v[0] for v in rail.stations.values()})
@@ -540,10 +546,22 @@ def _speeds(tags: list[dict[str, str]], notes: list[str]) -> list[float | None]:
     return out
 
 
+NOT_FINITE_TAG = "<a value that is not a finite number>"
+"""How a note shows a tag value such as ``nan`` or ``inf``: never as the raw text, which reads as a number."""
+_NON_FINITE_WORD = re.compile(r"(?<![\w.])[-+]?(?:nan|inf|infinity)(?!\w)", re.IGNORECASE)
+
+
+def _shown(value: Any) -> str:
+    """A tag value as a note quotes it: its text, or :data:`NOT_FINITE_TAG` when it spells NaN or infinity."""
+    text = str(value)
+    return NOT_FINITE_TAG if _NON_FINITE_WORD.search(text) else repr(value)
+
+
 def _note(notes: list[str], values: set[Any], message: str) -> None:
-    """Add ``message`` with ``{}`` replaced by the sorted ``values`` to ``notes``, if there are any values."""
+    """Add ``message`` with ``{}`` replaced by the sorted ``values`` to ``notes``, if there are any values (a value
+    spelling NaN or infinity shown as :data:`NOT_FINITE_TAG`)."""
     if values:
-        notes.append(message.format(sorted(values)))
+        notes.append(message.format("[" + ", ".join(sorted({_shown(v) for v in values})) + "]"))
 
 
 def _gauge(route_ways: list[tuple[int, dict[str, str]]], file: str, notes: list[str]) -> float | None:
@@ -565,6 +583,8 @@ def _gauge(route_ways: list[tuple[int, dict[str, str]]], file: str, notes: list[
         try:
             values = [float(g) for g in tag.split(";")]
         except ValueError:
+            values = []
+        if not values or not all(math.isfinite(g) and g > 0 for g in values):
             unknown.add(tag)
             continue
         if first is None:
@@ -633,8 +653,10 @@ def _elevation(nodes: list[int], s_nodes: np.ndarray, rail: OsmRail, notes: list
             try:
                 height = parse_quantity(tag, "length")
             except InputError:
-                bad.add(tag)
-                continue
+                height = math.nan
+        if not math.isfinite(height):
+            bad.add(tag)
+            continue
         if not points or s > points[-1][0]:
             points.append((float(s), height))
     _note(notes, bad, "ele values not understood and ignored: {}")

@@ -195,11 +195,13 @@ def import_path(path: str | Path, path_id: str | None = None) -> Imported:
                              field=field, file=file)
         parsed.append((number(row[0], f"{field}.0", file), number(row[1], f"{field}.1", file, positive=True),
                        number(row[2], f"{field}.2", file)))
-    parsed.sort(key=lambda r: r[0])
     for i in range(1, len(parsed)):
         if parsed[i][0] == parsed[i - 1][0]:
-            raise InputError(f"two sections start at {parsed[i][0]:g} m", field=f"{where}.characteristic_sections",
-                             file=file)
+            raise InputError(f"two sections start at {parsed[i][0]:g} m",
+                             field=f"{where}.characteristic_sections.{i}.0", file=file)
+        if parsed[i][0] < parsed[i - 1][0]:
+            raise InputError(f"positions must increase along the path: {parsed[i][0]:g} m does not follow "
+                             f"{parsed[i - 1][0]:g} m", field=f"{where}.characteristic_sections.{i}.0", file=file)
     origin = parsed[0][0]
     if origin:
         notes.append(f"positions measured from the path's start at {origin:g} m")
@@ -211,7 +213,13 @@ def import_path(path: str | Path, path_id: str | None = None) -> Imported:
                          field=f"{where}.points_of_interest", file=file)
     positions = [number(p[0], f"{where}.points_of_interest.{i}.0", file) for i, p in enumerate(poi)]
     for i, p in enumerate(poi):
+        if not origin <= positions[i] <= parsed[-1][0]:
+            raise InputError(f"position {positions[i]:g} m lies outside the path ({origin:g} m to {parsed[-1][0]:g} m)",
+                             field=f"{where}.points_of_interest.{i}.0", file=file)
         text(p[1], f"{where}.points_of_interest.{i}.1", file)
+        if p[2] not in ("front", "rear"):
+            raise InputError(f"expected front or rear (the end of the train the point refers to), got {p[2]!r}",
+                             field=f"{where}.points_of_interest.{i}.2", file=file)
     if poi:
         notes.append("points of interest: " + "; ".join(f"{p[1]} at {x - origin:g} m ({p[2]})"
                                                         for x, p in zip(positions, poi, strict=True)))
