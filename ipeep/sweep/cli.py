@@ -32,7 +32,8 @@ def sweep(
     retry_failed: Annotated[bool, typer.Option("--retry-failed", help="run again the cases that failed")] = False,
     summary_dir: Annotated[Path | None, typer.Option("--summary", help="write summary tables and plots to DIR")]
     = None,
-    dry_run: Annotated[bool, typer.Option("--dry-run", help="list the cases and run nothing")] = False,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="check the plan as ipeep validate does, list the cases "
+                                          "and run nothing")] = False,
     force: Annotated[bool, typer.Option("--force", help="write the --summary files into a folder that holds other "
                                         "files, beside them (they are never touched)")] = False,
     json_path: JsonOption = None,
@@ -53,8 +54,10 @@ def sweep(
     from ipeep.sweep.summary import SUMMARY_FILES, summarize, write_summary
 
     plan = input_path(plan, "sweeps")
-    if dry_run:
-        cases = expand(load_plan(plan), file=str(plan))
+    if dry_run:  # what ipeep validate checks (base files, axis paths, the cases' inputs), then the cases listed
+        from ipeep.sweep.check import check_plan
+
+        cases = expand(check_plan(plan), file=str(plan))
         for case in cases:
             console.print(f"{case.id}  {'baseline' if case.baseline else case.overrides}", highlight=False,
                           markup=False)

@@ -54,6 +54,9 @@ from ipeep.model.sweep import (
 from ipeep.units import check_quantity_text, registry
 
 _NUMBER_START = re.compile(r"^\s*[-+]?(\d|\.\d)")
+_LEADING_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)")
+_NON_FINITE_START = re.compile(r"^\s*[-+]?\.?(?:nan|inf(?:inity)?)(?![a-z])", re.IGNORECASE)
+"""A text value that begins with NaN or infinity as YAML, Python or numpy write them (``.nan``, ``-inf``)."""
 
 __all__ = ["DEFAULT_OUTPUTS", "FILE_AXES", "MAX_CASES", "ROOTS", "Axis", "Base", "Case", "Control", "Distribution",
            "Range", "RunOptions", "SweepPlan", "axis_values", "case_id", "expand", "load_plan", "si_value"]
@@ -176,6 +179,9 @@ def _zip_block(members: list[tuple[str, list[Any]]], file: str) -> tuple[list[st
 def axis_values(axis: Axis, *, field: str = "", file: str = "") -> list[Any]:
     """The values of one axis as overrides: numbers, or quantity strings in the unit of the first parameter."""
     if axis.values is not None:
+        for j, value in enumerate(axis.values):
+            if isinstance(value, str) and not _finite_text(value):
+                raise InputError(f"{value!r} is not a finite number", field=f"{field}.values.{j}", file=file)
         return list(axis.values)
     if axis.range is not None:
         r = axis.range
@@ -212,6 +218,14 @@ def axis_values(axis: Axis, *, field: str = "", file: str = "") -> list[Any]:
                              file=file)
         samples = rng.triangular(p["low"], p["mode"], p["high"], d.n)
     return _finite([_with_unit(float(s), unit) for s in samples], f"{field}.distribution", file)
+
+
+def _finite_text(value: str) -> bool:
+    """Whether a text value's leading number, if it has one (``".nan kg"``, ``"1e999 kg"``), is finite."""
+    if _NON_FINITE_START.match(value):
+        return False
+    number = _LEADING_NUMBER.match(value)
+    return number is None or math.isfinite(float(number.group(1)))
 
 
 def _finite(values: list[Any], field: str, file: str) -> list[Any]:

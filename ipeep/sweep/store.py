@@ -25,6 +25,10 @@ from ipeep.io.output import check_output_file, write_bytes_atomic, write_csv_ato
 
 JOURNAL_SUFFIX = ".journal.jsonl"
 JOURNAL_VERSION = 1
+MAX_HEADER_BYTES = 4096
+"""Bytes of a journal's first line read to tell whether it is one (a header line is about 100)."""
+_HEADER_START = b'{"fingerprint": '
+"""How a header line begins (:func:`_json_line` sorts the keys)."""
 FORMATS = (".csv", ".parquet")
 
 
@@ -74,6 +78,8 @@ class Journal:
         try:
             self._lock()
             if restart:
+                self._fh.seek(0)
+                self._check_header(self._fh.readline(MAX_HEADER_BYTES))
                 self._fh.truncate(0)
             self._read()
         except BaseException:
@@ -91,16 +97,31 @@ class Journal:
             raise InputError("another sweep is writing this journal; wait for it or choose another output",
                              file=str(self.path)) from None
 
+    def _check_header(self, first: bytes) -> None:
+        """Refuse a file whose first line is not a sweep journal's header (another file at the journal's path,
+        which ipeep did not write and must neither append to nor discard); an empty file, or a header line torn
+        by an interrupted first write, is a journal just begun."""
+        if not first or (not first.endswith(b"\n") and first.startswith(_HEADER_START)):
+            return
+        try:
+            entry = json.loads(first)
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            entry = None
+        if not (isinstance(entry, dict) and entry.get("type") == "header"):
+            raise InputError("is not a sweep journal (its first line is not a journal header) and ipeep did not "
+                             "write it; move it away or name another output", file=str(self.path))
+
     def _read(self) -> None:
         self._fh.seek(0)
         data = self._fh.read()
+        self._check_header(data[:data.find(b"\n") + 1] if b"\n" in data else data)
         end = data.rfind(b"\n") + 1
         if end < len(data):  # a line torn by an interrupted write: cut it off before appending
             self._fh.truncate(end)
             self.dropped_lines += 1
             data = data[:end]
         header = None
-        for number, line in enumerate(data.splitlines(), start=1):
+        for line in data.splitlines():
             try:
                 entry = json.loads(line)
             except (json.JSONDecodeError, UnicodeDecodeError):
@@ -114,9 +135,6 @@ class Journal:
                 self.records[entry["id"]] = entry
             else:
                 self.dropped_lines += 1
-            if number == 1 and header is None:
-                raise InputError("is not a sweep journal (no header line); remove it or choose another output",
-                                 file=str(self.path))
         if header is None:
             self._write([{"type": "header", "version": JOURNAL_VERSION, "fingerprint": self.fingerprint}])
         elif header.get("fingerprint") != self.fingerprint:

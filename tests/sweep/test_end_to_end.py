@@ -84,8 +84,11 @@ def test_cli_sweep_writes_results_journal_summary_and_json(write_plan, base_dir)
     assert f"value of {MASS} [ton]" in (summary / "summary.md").read_text()  # the plan's unit, US symbol
     again = runner.invoke(app, ["sweep", str(plan), "-o", str(out), "--in-process"])
     assert again.exit_code == 0 and "0 computed, 7 already in the journal" in again.output
-    listed = runner.invoke(app, ["sweep", str(plan), "--dry-run"])
-    assert listed.exit_code == 0 and "7 cases" in listed.output
+    listed = runner.invoke(app, ["sweep", str(plan), "--dry-run"])  # checks the cases as validate does
+    assert listed.exit_code == 2 and "seats: must be greater than or equal to 0" in listed.output
+    good = write_plan(AXES[:1], name="good.yaml", options={"use_curve_speeds": False}, outputs=OUTPUTS[:1])
+    listed = runner.invoke(app, ["sweep", str(good), "--dry-run"])
+    assert listed.exit_code == 0 and f"{len(AXES[0]['values']) + 1} cases" in listed.output
     assert runner.invoke(app, ["sweep", str(plan)]).exit_code == 2  # no output named
     bad = write_plan([{"path": "trainset.nope", "values": [1]}], name="bad.yaml")
     res = runner.invoke(app, ["sweep", str(bad), "-o", str(base_dir / "b.csv")])

@@ -69,6 +69,20 @@ def test_bad_axes_are_input_errors(axis, message):
         plan_of([axis])
 
 
+
+@pytest.mark.parametrize("value", [".nan short_ton", "nan kg", "-.inf kg", "Infinity mph", "1e999 kg", " +inf"])
+def test_a_non_finite_quantity_among_the_values_is_refused_when_the_plan_expands(value):
+    plan = plan_of([{"path": "trainset.vehicle_types.car.empty_mass", "values": ["80 short_ton", value]}])
+    with pytest.raises(InputError, match="is not a finite number") as err:
+        expand(plan, file="p.yaml")
+    assert (err.value.problems[0].field, err.value.problems[0].file) == ("axes.0.values.1", "p.yaml")
+
+
+def test_text_values_that_only_look_like_non_finite_numbers_are_kept():
+    plan = plan_of([{"path": "trainset.name", "values": ["Info train", "nanoliner", "80 short_ton", "1e9 kg"]}])
+    assert [c.overrides for c in expand(plan)][1:] == [{"trainset.name": v} for v in
+                                                       ("Info train", "nanoliner", "80 short_ton", "1e9 kg")]
+
 def test_plan_file_errors_name_file_and_field(tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump({"kind": "sweep", "name": "x", "base": {"study": "s.yaml", "trainset": "t.yaml"},

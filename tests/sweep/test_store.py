@@ -73,6 +73,27 @@ def test_other_fingerprint_foreign_file_and_second_writer_are_refused(tmp_path):
         Journal(foreign, "fp")
 
 
+@pytest.mark.parametrize("text", ["precious\n", "precious", "precious\nmore\n", "[1, 2]\n"])
+@pytest.mark.parametrize("restart", [False, True])
+def test_a_file_ipeep_did_not_write_at_the_journal_path_is_left_alone(tmp_path, text, restart):
+    # a user's file where the journal would go: neither appended to nor discarded by --restart, not even its last
+    # line cut off as if torn
+    path = tmp_path / "results.csv.journal.jsonl"
+    path.write_text(text)
+    with pytest.raises(InputError, match="not a sweep journal") as exc:
+        Journal(path, "fp", restart=restart)
+    assert exc.value.problems[0].file == str(path)
+    assert path.read_text() == text
+
+
+def test_a_header_torn_by_an_interrupted_first_write_starts_the_journal_again(tmp_path):
+    path = tmp_path / "j.jsonl"
+    path.write_text('{"fingerprint": "f')  # the sweep was killed while writing its first line
+    with Journal(path, "fp") as j:
+        assert j.records == {} and j.dropped_lines == 1
+    assert json.loads(path.read_text()) == {"fingerprint": "fp", "type": "header", "version": 1}
+
+
 def test_output_formats(tmp_path, monkeypatch):
     assert journal_path(tmp_path / "r.csv").name == "r.csv.journal.jsonl"
     with pytest.raises(InputError, match="name the output .csv or .parquet"):
