@@ -58,7 +58,8 @@ def _discard_stdout() -> None:
         pass
 
 
-_NON_FINITE = re.compile(r"(?<![\w.])[-+]?(?:inf|nan|infinity)(?![\w])", re.IGNORECASE)
+_NON_FINITE = re.compile(r"(?<![\w.'\"])[-+]?(?:inf|nan|infinity)(?![\w'\"])", re.IGNORECASE)
+"""NaN or infinity as a printed number shows it; quoted (``'nan'``), it is text the user wrote, quoted back."""
 
 
 class _FiniteHook:

@@ -222,3 +222,23 @@ def test_a_full_file_system_is_exit_2(tmp_path, trainset_doc, corridor_doc):
     assert result.returncode == 2, result.stderr
     assert "File too large" in result.stderr and "internal error" not in result.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["c.yaml", "t.yaml"]
+
+
+@pytest.mark.parametrize(("text", "refused"), [
+    ("run time  nan min", True), ("peak power  -inf kW", True), ("Infinity", True), ("NaN", True),
+    ("maxspeed values not understood: ['nan', 'fast']", False), ('the value "inf" was read as text', False),
+    ("nanoliner, info", False), ("12.5 mph", False)])
+def test_printed_output_refuses_a_non_finite_number_but_not_quoted_text(text, refused):
+    from rich.table import Table
+
+    from ipeep.cliutil import _FiniteHook
+    from ipeep.io.output import NonFiniteError
+
+    table = Table("what")
+    table.add_row(text)
+    for item in (text, table):
+        if refused:
+            with pytest.raises(NonFiniteError, match="not a finite number"):
+                _FiniteHook().process_renderables([item])
+        else:
+            assert _FiniteHook().process_renderables([item]) == [item]

@@ -196,8 +196,9 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
 def check_output_file(path: str | Path) -> Path:
     """Refuse, before anything is computed, an output file path ipeep could not write or must not replace.
 
-    The path must not be a folder or another non-regular file (a FIFO, a device), and the nearest existing
-    folder above it must be a writable folder.
+    The path must not be a folder, a symbolic link (even one pointing nowhere: replacing it would drop the user's
+    link) or another non-regular file (a FIFO, a device), and the nearest existing folder above it must be a
+    writable folder.
 
     Raises
     ------
@@ -205,6 +206,9 @@ def check_output_file(path: str | Path) -> Path:
         Naming the path and what is wrong with it.
     """
     path = Path(path)
+    if path.is_symlink():
+        raise OutputError("is a symbolic link; ipeep writes regular files and does not replace a link or what it "
+                          "points to: name the file itself, or a new file", file=str(path))
     try:
         st = path.stat()
     except FileNotFoundError:

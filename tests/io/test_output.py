@@ -217,6 +217,23 @@ def test_an_output_file_ipeep_did_not_write_is_never_replaced(tmp_path):
     assert mine.read_bytes() == b'{"my": "notes"}\n'
 
 
+@pytest.mark.parametrize("target", ["nowhere.json", "notes.json", "sub"])
+def test_a_symbolic_link_at_the_output_path_is_neither_replaced_nor_followed(tmp_path, target):
+    # a link pointing nowhere, at a user's file or at a folder: exit 2 naming it, the link and its target as they were
+    (tmp_path / "notes.json").write_text("mine")
+    (tmp_path / "sub").mkdir()
+    link = tmp_path / "out.json"
+    link.symlink_to(tmp_path / target)
+    with pytest.raises(OutputError, match="is a symbolic link"):
+        write_json_atomic(link, {"a": 1})
+    result = _run_json(link)
+    said = " ".join(result.output.replace("│", " ").split())  # the option's error box wraps the message
+    assert result.exit_code == 2 and "is a symbolic link" in said and "out.json" in said
+    assert link.is_symlink() and os.readlink(link) == str(tmp_path / target)
+    assert (tmp_path / "notes.json").read_text() == "mine" and list((tmp_path / "sub").iterdir()) == []
+    assert not (tmp_path / "nowhere.json").exists()
+
+
 def test_ipeep_replaces_its_own_output_file_but_not_once_it_was_edited(tmp_path):
     out, table = tmp_path / "speeds.json", tmp_path / "speeds.csv"
     assert _run_json(out, "--csv", str(table)).exit_code == 0
