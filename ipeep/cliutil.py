@@ -117,6 +117,7 @@ def output_option(flag: str, help: str, *, folder: bool = False) -> Any:
         The option names a folder of loose output files rather than a file.
     """
 
+    @marks_output(flag)
     def check(value: Path | None) -> Path | None:
         if value is not None:
             from ipeep.io.output import claim_output_file, claim_output_folder_files
@@ -128,6 +129,71 @@ def output_option(flag: str, help: str, *, folder: bool = False) -> Any:
         return value
 
     return Annotated[Path | None, typer.Option(flag, help=help, callback=check)]
+
+
+def marks_output(flag: str, *suffixes: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Mark an option's typer callback as naming an output path, so that :func:`command` refuses two outputs of one
+    command line at the same path (``--json r.out --csv r.out`` would keep only the one written last).
+
+    Parameters
+    ----------
+    flag : str
+        The option, for the message.
+    *suffixes : str
+        Suffixes of further files the output brings beside it (a sweep's journal, ``.journal.jsonl``).
+    """
+
+    def mark(callback: Callable[..., Any]) -> Callable[..., Any]:
+        callback.ipeep_output = (flag, suffixes)  # type: ignore[attr-defined]
+        return callback
+
+    return mark
+
+
+def output_path(flag: str, *suffixes: str) -> Callable[[Any], Any]:
+    """A typer callback that keeps an output option's value as it is and marks it (:func:`marks_output`), for
+    outputs checked by the command itself (a sweep's results table, a report folder)."""
+    return marks_output(flag, *suffixes)(lambda value: value)
+
+
+@functools.cache
+def _output_parameters(func: Callable[..., Any]) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
+    """The parameters of a command that name outputs: (name, flag, suffixes), from the marks of their callbacks
+    (an annotation that cannot be evaluated here, a type named for the type checker only, holds no mark)."""
+    found = []
+    for name, hint in func.__annotations__.items():
+        if isinstance(hint, str):  # ``from __future__ import annotations``: evaluated as typing.get_type_hints does
+            try:
+                hint = eval(hint, func.__globals__)  # noqa: S307 - the command's own annotation, not input
+            except Exception:
+                continue
+        for meta in getattr(hint, "__metadata__", ()):
+            mark = getattr(getattr(meta, "callback", None), "ipeep_output", None)
+            if mark is not None:
+                found.append((name, *mark))
+    return tuple(found)
+
+
+def check_distinct_outputs(func: Callable[..., Any], kwargs: dict[str, Any]) -> None:
+    """Refuse a command line that names one path for two of its outputs (:func:`marks_output`).
+
+    Raises
+    ------
+    InputError
+        Naming both options and the path.
+    """
+    seen: dict[Path, str] = {}
+    for name, flag, suffixes in _output_parameters(func):
+        value = kwargs.get(name)
+        if value is None:
+            continue
+        base = Path(value).resolve()
+        beside = [(base.with_name(base.name + s), f"the {s} beside {flag}") for s in suffixes]
+        for path, what in ((base, flag), *beside):
+            if path in seen:
+                raise InputError(f"{seen[path]} and {what} name the same file; give each output its own path",
+                                 field=flag, file=str(value))
+            seen[path] = what
 
 
 JsonOption = output_option("--json", "write machine-readable SI results to PATH")
@@ -148,11 +214,13 @@ def _input_files(args: tuple[Any, ...], kwargs: dict[str, Any]) -> list[str]:
 
 
 def command(func: F) -> F:
-    """Wrap a CLI command: bad input prints its problems and exits 2; a bug exits 1 with one line."""
+    """Wrap a CLI command: bad input prints its problems and exits 2; a bug exits 1 with one line. Two outputs at
+    one path are refused first (:func:`check_distinct_outputs`)."""
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
+            check_distinct_outputs(func, kwargs)
             return func(*args, **kwargs)
         except InputError as exc:
             from ipeep.io.output import NonFiniteError

@@ -242,3 +242,30 @@ def test_printed_output_refuses_a_non_finite_number_but_not_quoted_text(text, re
                 _FiniteHook().process_renderables([item])
         else:
             assert _FiniteHook().process_renderables([item]) == [item]
+
+
+def test_two_outputs_at_one_path_are_refused_before_any_model_runs(tmp_path, trainset_doc, corridor_doc,
+                                                                   monkeypatch):
+    # one would silently replace the other (the JSON kept in place of the results table, the CSV of the workbook)
+    train, route = _files(tmp_path, trainset_doc, corridor_doc)
+    monkeypatch.setattr("ipeep.tpc.simulate", lambda *a, **k: pytest.fail("a model ran"))
+    monkeypatch.setattr("ipeep.sweep.runner.run_sweep", lambda *a, **k: pytest.fail("a sweep ran"))
+    same = tmp_path / "same.out"
+    plan = str(bundled_files()["sweeps/nec-mass.yaml"])
+    for args, flags in (
+            (["run", train, route, "--json", str(same), "--csv", str(same)], ("--csv", "--json")),
+            (["compare", train, train, route, "--xlsx", str(same), "--csv", str(tmp_path / "." / "same.out")],
+             ("--csv", "--xlsx")),
+            (["sweep", plan, "-o", str(tmp_path / "s.csv"), "--json", str(tmp_path / "s.csv"), "--in-process"],
+             ("--output", "--json")),
+            (["sweep", plan, "-o", str(tmp_path / "s.csv"), "--json", str(tmp_path / "s.csv.journal.jsonl")],
+             (".journal.jsonl beside --output", "--json")),
+            (["sweep", plan, "-o", str(tmp_path / "s.csv"), "--summary", str(tmp_path / "s.csv")],
+             ("--output", "--summary"))):
+        result = runner.invoke(app, args)
+        said = " ".join(result.output.split())
+        assert result.exit_code == 2 and "name the same file" in said and all(f in said for f in flags), said
+    assert list(tmp_path.glob("s.csv*")) == [] and not same.exists()
+    monkeypatch.undo()
+    ok = runner.invoke(app, ["run", train, route, "--json", str(tmp_path / "r.json"), "--csv", str(tmp_path / "r.csv")])
+    assert ok.exit_code == 0, ok.output

@@ -9,8 +9,9 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, input_path
+from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, input_path, output_path
 from ipeep.errors import InputError
+from ipeep.sweep.store import JOURNAL_SUFFIX
 
 MAX_ERRORS_SHOWN = 5
 
@@ -18,7 +19,8 @@ MAX_ERRORS_SHOWN = 5
 @command
 def sweep(
     plan: Annotated[Path, typer.Argument(help="sweep plan file (kind: sweep) or bundled plan name")],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="results table, .csv or .parquet")] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="results table, .csv or .parquet",
+                                                callback=output_path("--output", JOURNAL_SUFFIX))] = None,
     workers: Annotated[int | None, typer.Option("--workers", help="processes of the local pool (default: cores)")]
     = None,
     in_process: Annotated[bool, typer.Option("--in-process", help="run every case in this process")] = False,
@@ -30,8 +32,8 @@ def sweep(
     restart: Annotated[bool, typer.Option("--restart", help="discard the journal and run every case again")]
     = False,
     retry_failed: Annotated[bool, typer.Option("--retry-failed", help="run again the cases that failed")] = False,
-    summary_dir: Annotated[Path | None, typer.Option("--summary", help="write summary tables and plots to DIR")]
-    = None,
+    summary_dir: Annotated[Path | None, typer.Option("--summary", help="write summary tables and plots to DIR",
+                                                     callback=output_path("--summary"))] = None,
     dry_run: Annotated[bool, typer.Option("--dry-run", help="check the plan as ipeep validate does, list the cases "
                                           "and run nothing")] = False,
     force: Annotated[bool, typer.Option("--force", help="write the --summary files into a folder that holds other "
