@@ -35,8 +35,9 @@ SUFFIX_UNITS = (("_m_per_s2", "m/s²"), ("_m_per_s", "m/s"), ("_kwh", "kWh"), ("
                 ("_gallons", "US gal"))
 """Column-name suffix -> unit, longest first (the naming convention of DEVELOPERS.md)."""
 
-MAX_RESAMPLED_ROWS = 10_000_000
-"""A constant-step view longer than this is refused (every loop and every output is bounded)."""
+MAX_RESAMPLED_ROWS = 1_000_000
+"""A constant-step view longer than this is refused (every loop and every output is bounded): a second's step over
+eleven days of running, a metre's over 1,000 km; as CSV about 100 MB, written in a few seconds."""
 
 
 def unit_of(column: str) -> str:
@@ -157,7 +158,9 @@ def resample(run: Any, *, every_s: float | None = None, every_m: float | None = 
     s0 = t.position_m - t.position_m[0]
     span = float(t.time_s[-1] if every_s is not None else s0[-1])
     if span / step > MAX_RESAMPLED_ROWS:
-        raise InputError(f"a step of {step:g} gives more than {MAX_RESAMPLED_ROWS:,} rows", field="every")
+        raise InputError(f"a step of {step:g} {'s' if every_s is not None else 'm'} gives more than "
+                         f"{MAX_RESAMPLED_ROWS:,} rows; this run needs a step of at least "
+                         f"{span / MAX_RESAMPLED_ROWS:.3g} {'s' if every_s is not None else 'm'}", field="every")
     grid = np.arange(0.0, span, step)
     grid = np.append(grid, span)
     v = t.speed_m_per_s

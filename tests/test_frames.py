@@ -13,7 +13,7 @@ import ipeep
 from ipeep.curves import curve_restrictions, curve_table
 from ipeep.data import bundled_files
 from ipeep.errors import InputError
-from ipeep.frames import resample, unit_of
+from ipeep.frames import MAX_RESAMPLED_ROWS, resample, unit_of
 from ipeep.tpc.flow import energy_flow
 from ipeep.tpc.run import Trajectory
 
@@ -128,6 +128,18 @@ def test_constant_distance_step_gives_passing_times(metroliner_run):
 def test_bad_steps_are_refused(metroliner_run, kw):
     with pytest.raises(InputError):
         resample(metroliner_run, **kw)
+
+
+def test_a_step_too_fine_for_the_run_is_refused_with_the_finest_it_allows(metroliner_run):
+    # the NEC run (about 2.7 h) at 5 ms would be some two million rows (a 200 MB CSV): refused, naming a step that
+    # fits, which is itself accepted
+    run_time = metroliner_run.summary["run_time_s"]
+    with pytest.raises(InputError, match="needs a step of at least") as err:
+        resample(metroliner_run, every_s=0.005)
+    assert err.value.problems[0].field == "every"
+    finest = float(str(err.value).split("at least ")[1].split()[0])
+    assert finest == pytest.approx(run_time / MAX_RESAMPLED_ROWS, rel=1e-2)
+    assert len(resample(metroliner_run, every_s=finest * 1.01)) <= MAX_RESAMPLED_ROWS + 1
 
 
 def test_curve_table_frame(nec):
