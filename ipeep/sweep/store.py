@@ -123,8 +123,8 @@ class Journal:
         header = None
         for line in data.splitlines():
             try:
-                entry = json.loads(line)
-            except (json.JSONDecodeError, UnicodeDecodeError):
+                entry = json.loads(line, parse_constant=_not_finite, parse_float=_finite_float)
+            except (ValueError, UnicodeDecodeError):  # not JSON, or a number edited to NaN: the case runs again
                 self.dropped_lines += 1
                 continue
             if not isinstance(entry, dict):
@@ -164,6 +164,19 @@ class Journal:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _not_finite(text: str) -> float:
+    """Refuse ``NaN`` and ``Infinity`` in a journal line (ipeep writes them as null)."""
+    raise ValueError(f"{text} in a journal line")
+
+
+def _finite_float(text: str) -> float:
+    """A journal line's number, refused if it overflows to infinity (``1e999``)."""
+    value = float(text)
+    if not math.isfinite(value):
+        raise ValueError(f"{text} in a journal line")
+    return value
 
 
 def _json_line(entry: dict[str, Any]) -> str:

@@ -44,6 +44,18 @@ def test_non_finite_outputs_are_journaled_as_null(tmp_path):
         assert j.records["case2"]["outputs"] == {"y": None, "z": [None, 1.5]}
 
 
+@pytest.mark.parametrize("edited", ["NaN", "-Infinity", "1e999"])
+def test_a_record_edited_to_a_non_finite_number_is_dropped_and_its_case_runs_again(tmp_path, edited):
+    path = tmp_path / "j.jsonl"
+    with Journal(path, "fp") as j:
+        j.append([record(1), record(2)])
+    lines = path.read_text().splitlines()
+    assert '"y": 0.2' in lines[2]
+    path.write_text("\n".join([*lines[:2], lines[2].replace('"y": 0.2', f'"y": {edited}')]) + "\n")
+    with Journal(path, "fp") as j:
+        assert list(j.records) == ["case1"] and j.dropped_lines == 1
+
+
 def test_torn_last_line_is_cut_before_appending(tmp_path):
     path = tmp_path / "j.jsonl"
     with Journal(path, "fp") as j:
