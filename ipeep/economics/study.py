@@ -153,6 +153,12 @@ def trainset_cost(trainset: Trainset, corridor: Corridor, economics: Economics, 
     if service is None:
         raise InputError("the corridor needs a service block (trains per day, patronage) for the cost analysis",
                          field="service")
+    if trainset.seats <= 0:
+        types = list(dict.fromkeys(e.type for e in trainset.consist))
+        cars = [k for k in types if trainset.vehicle_types[k].type.value not in ("locomotive", "power_car")]
+        raise InputError(f"the trainset has no seats (seats is 0 on every vehicle type of its consist: "
+                         f"{', '.join(types)}); the cost analysis sizes the fleet by matching seats to patronage",
+                         field=f"vehicle_types.{(cars or types)[0]}.seats")
     config = trainset.turnaround.value
     if config not in economics.turnaround_times:
         raise InputError(f"no turnaround time for configuration {config!r}", field="economics.turnaround_times")

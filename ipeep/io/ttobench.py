@@ -22,6 +22,7 @@ from typing import Any
 from ipeep.errors import InputError
 from ipeep.io.importing import Imported, finish, mapping, needed_adhesion, number, q, quantity, sections, text
 from ipeep.io.loader import load_document
+from ipeep.model.trainset import MAX_VEHICLES
 
 LICENSE = "BSD-2-Clause (TTOBench, Copyright (c) 2022 Dimitris Kouzoupis)"
 
@@ -322,8 +323,9 @@ def import_train(path: str | Path) -> Imported:
     if not 0 <= rho < 1:
         raise InputError(f"rho {rho:g} outside [0, 1)", field="rho", file=file)
     coaches, seats = (_count(data, key, default, file) for key, default in (("num coaches", 1), ("num seats", 0)))
-    if coaches < 1:
-        raise InputError(f"must be at least 1, got {coaches}", field="num coaches.value", file=file)
+    if not 1 <= coaches <= MAX_VEHICLES:
+        raise InputError(f"must be at least 1 and at most {MAX_VEHICLES} (ipeep's longest consist), got {coaches}",
+                         field="num coaches.value", file=file)
     notes = [f"TTOBench train {tid} ({meta.get('library version', 'version not stated')})",
              f"{coaches} car(s) of equal mass, all axles powered, {NOMINAL_CAR_LENGTH_M:g} m long (length, "
              "axles and truck geometry assumed: TTOBench is a point-mass model)"]
@@ -332,14 +334,18 @@ def import_train(path: str | Path) -> Imported:
     speeds = [v_max * i / 40.0 for i in range(41)]
     electric = [min(regen_force, regen_power / v) if v > 0 else regen_force for v in speeds]
     decel = min((e + pneumatic) / effective for e in electric)
+    if decel <= 0:
+        raise InputError("the train has no braking effort: max reg braking force and max pn braking force give no "
+                         "deceleration at some speed up to max speed", field="max pn braking force.value", file=file)
     max_decel = get("max deceleration", "acceleration", required=False)
     if max_decel is not None:
+        if max_decel <= 0:
+            raise InputError(f"must be positive (a deceleration of {max_decel:g} m/s^2 cannot stop the train)",
+                             field="max deceleration.value", file=file)
         decel = min(decel, max_decel)
     else:
         notes.append("no max deceleration in the source: service rate = the least (regenerative + pneumatic) "
                      "effort over the speed range / effective mass")
-    if decel <= 0:
-        raise InputError("the train has no braking effort", field="max reg braking force", file=file)
 
     motor_eff: Any = _efficiency(data, "efficiency traction", file, traction_force, traction_power, notes)
     regen_eff = _efficiency(data, "efficiency reg brake", file, regen_force, regen_power, notes)

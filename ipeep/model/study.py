@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from functools import cache
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator, model_validator
 
+from ipeep.data import DATA_DIR
+from ipeep.errors import InputError
 from ipeep.model.base import Spec
-from ipeep.model.trainset import RatingBasis
+from ipeep.model.trainset import RatingBasis, TurnaroundType
 from ipeep.units import Money, MoneyPerEnergy, MoneyPerTime, MoneyPerVolume, Ratio, Speed, Time
 
 
@@ -56,7 +59,49 @@ class Economics(Spec):
     turnaround_times: dict[str, Time] = Field(
         default_factory=lambda: {"double_ended_trainset": "20 min", "double_ended_locomotive": "35 min",
                                  "single_ended_locomotive": "60 min"},
-        description="turnaround time by configuration of sec. 2.6")
+        description="turnaround time by configuration of sec. 2.6 (double_ended_trainset, double_ended_locomotive, "
+                    "single_ended_locomotive)")
+
+    @field_validator("turnaround_times")
+    @classmethod
+    def _configurations(cls, times: dict[str, float]) -> dict[str, float]:
+        known = [t.value for t in TurnaroundType]
+        for key, seconds in times.items():
+            if key not in known:
+                raise InputError(f"unknown turnaround configuration {key!r} (one of {', '.join(known)})", field=key)
+            if seconds < 0:
+                raise InputError(f"a turnaround time must be zero or positive, got {seconds:g} s", field=key)
+        return times
+
+    @model_validator(mode="after")
+    def _years(self) -> Economics:
+        if self.price_index is None:
+            return self
+        years = index_years(self.price_index)
+        if years is None:
+            bundled = ", ".join(p.stem for p in sorted(PRICE_INDEX_DIR.glob("*.yaml")))
+            raise InputError(f"no bundled price index {self.price_index!r}; bundled: {bundled}", field="price_index")
+        for name in ("price_year", "reporting_year"):
+            year = getattr(self, name)
+            if year is not None and year not in years:
+                raise InputError(f"the price index {self.price_index} covers {min(years)}-{max(years)}, not {year}",
+                                 field=name)
+        return self
+
+
+PRICE_INDEX_DIR = DATA_DIR / "price_indices"
+"""The bundled price indices (one YAML file each; :mod:`ipeep.economics.prices` reads them)."""
+
+
+@cache
+def index_years(name: str) -> frozenset[int] | None:
+    """The years a bundled price index covers, None when no index has that name."""
+    import yaml
+
+    path = PRICE_INDEX_DIR / f"{name}.yaml"
+    if "/" in name or "\\" in name or name.startswith(".") or not path.is_file():
+        return None
+    return frozenset(int(y) for y in yaml.safe_load(path.read_text(encoding="utf-8"))["values"])
 
 
 class RatingConversion(Spec):

@@ -484,8 +484,20 @@ def run_step(train: TrainReview, label: str, step: Step, ctx: ReviewContext) -> 
     try:
         step(train, ctx)
     except InputError as exc:
-        raise InputError([type(p)(f"{train.name}, {label}: {p.message}", p.field, p.file)
-                          for p in exc.problems]) from None
+        raise InputError([type(p)(f"{train.name}, {label}: {p.message}", p.field,
+                                  p.file or _file_of(ctx, train, p.field)) for p in exc.problems]) from None
+
+
+def _file_of(ctx: ReviewContext, train: TrainReview, field: str) -> str:
+    """The file a step's problem is in, by its field: the study's (``economics...``), the train's
+    (``vehicle_types...``, ``propulsion...``), else none."""
+    loaded = ctx.loaded
+    if field.startswith("economics"):
+        return str(loaded.path)
+    if field.split(".")[0] in ("vehicle_types", "consist", "propulsion", "braking", "resistance", "operation"):
+        roles = [("baseline", loaded.baseline), *((f"candidates.{i}", t) for i, t in enumerate(loaded.candidates))]
+        return next((str(loaded.files.get(k, "")) for k, t in roles if t is train.original), "")
+    return ""
 
 
 def steps_until(until: str | None) -> tuple[tuple[str, Step], ...]:

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import copy
+import json
 import re
 from functools import cache
 
@@ -12,7 +13,7 @@ import yaml
 from typer.testing import CliRunner
 
 from ipeep.cli import app
-from tests.io.conftest import RAILTOOLKIT, needs_railtoolkit
+from tests.io.conftest import RAILTOOLKIT, TTOBENCH, needs_railtoolkit, needs_ttobench
 from tests.io.test_osm import _straight, _write_osm
 
 
@@ -150,3 +151,18 @@ def test_railtoolkit_point_of_interest_on_a_path_not_starting_at_zero(tmp_path):
     result, text = _import("railtoolkit", src, tmp_path / "x.yaml")
     assert result.exit_code == 0, text
     assert "start at 0 m (front); end at 2000 m (rear)" in text
+
+
+@needs_ttobench
+@pytest.mark.parametrize(("key", "value", "field", "words"), [
+    ("max deceleration", 0, "max deceleration.value: ", "must be positive"),
+    ("max deceleration", -0.5, "max deceleration.value: ", "must be positive"),
+    ("num coaches", 10**9, "num coaches.value: ", "at most 500"),
+])
+def test_ttobench_train_values_are_named_by_their_own_field(tmp_path, key, value, field, words):
+    data = json.loads((TTOBENCH / "trains" / "00_Loco_Dyn.json").read_text())
+    data[key]["value"] = value
+    src = tmp_path / "train.json"
+    src.write_text(json.dumps(data))
+    text = _refused("ttobench", src, tmp_path / "x.yaml", f"{src}: {field}", words)
+    assert "max reg braking force" not in text
