@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 
@@ -64,6 +65,18 @@ class InputError(ValueError):
     def in_file(self, file: str) -> InputError:
         """Return a copy whose problems without a file name are attributed to ``file``."""
         return InputError([Problem(p.message, p.field, p.file or file) for p in self.problems])
+
+    def in_files(self, default: str, by_field: Mapping[str, str] | None = None) -> InputError:
+        """Return a copy (of the same class) whose problems without a file name are attributed to the file
+        ``by_field`` gives for the first part of their field (e.g. the train's file for ``braking.*``), else to
+        ``default`` (e.g. the route's file, for a run that stalls on one of its grades)."""
+        by_field = by_field or {}
+        problems = [Problem(p.message, p.field, p.file or by_field.get(p.field.split(".")[0], default))
+                    for p in self.problems]
+        try:
+            return type(self)(problems)
+        except TypeError:  # a subclass with another signature
+            return InputError(problems)
 
 
 class ConvergenceError(InputError):

@@ -29,14 +29,23 @@ def review(
     json_path: JsonOption = None,
     uncertainty: Annotated[int | None, typer.Option(
         "--uncertainty", metavar="N", min=1, help="also review N Latin-hypercube draws of the uncertain inputs: "
-        "each cell gets its median, 5-95 % interval and the probability of its verdict (resumable)")] = None,
-    seed: Annotated[int, typer.Option("--seed", help="seed of the uncertainty draws")] = 0,
+        "each cell gets its median, 5-95 % interval and the probability of its verdict (resumable; at most "
+        "100,000)")] = None,
+    seed: Annotated[int, typer.Option("--seed", help="seed of the uncertainty draws (a non-negative integer)")] = 0,
     scheduler: Annotated[str | None, typer.Option("--scheduler", help="run the draws on this Dask scheduler "
                                                   "(tcp://host:8786) instead of the local process pool")] = None,
 ) -> None:
     """Review candidate trainsets against the corridor's baseline on every criterion of table 2-1."""
     from ipeep.report.pool import FigurePool
     from ipeep.review import FIGURES_MODULE
+
+    if uncertainty is not None:  # before the long review: a bad option is refused at once
+        from ipeep.sweep.executors import check_scheduler
+        from ipeep.uncertainty.draws import check_draws
+
+        check_draws(uncertainty, seed, names=("--uncertainty", "--seed"))
+        if scheduler is not None:
+            check_scheduler(scheduler, "--scheduler")
 
     # the figures' workers start first, before this process imports the models (they draw from plain copies of
     # the results and never import them) and before the progress bar's thread: they import matplotlib while this

@@ -42,8 +42,60 @@ a smaller plan runs in chunks of one case, spread over every worker. (Chunks of 
 within noise of each other on the bundled NEC plan.)"""
 CLOSE_TIMEOUT_S = 60.0
 """How long :meth:`PoolExecutor.close` lets its workers finish the chunks they hold before it terminates them [s]."""
+MAX_WORKERS_PER_CPU = 4
+"""Most processes a local pool may start per CPU of the machine (:func:`max_workers`): more only share the same
+cores, each holding its own copy of the models, and a mistyped count (``--workers 100000``) would fork until the
+machine stalls."""
+SCHEDULER_TIMEOUT_S = 20.0
+"""How long a Dask executor waits for its scheduler to answer before the address is refused [s]."""
 PRELOAD = ("ipeep.sweep.preload",)
 """Modules the pool's fork server imports before it forks a worker (:mod:`ipeep.sweep.preload`)."""
+
+
+def max_workers() -> int:
+    """The most processes a local pool may start: :data:`MAX_WORKERS_PER_CPU` per CPU of this machine."""
+    return MAX_WORKERS_PER_CPU * (os.cpu_count() or 1)
+
+
+def check_workers(workers: Any, name: str = "workers", option: str = "--workers") -> int:
+    """A pool's number of processes checked: a whole number from 1 to :func:`max_workers` (``name`` the
+    parameter, ``option`` the CLI's option, for the message)."""
+    from ipeep import arguments
+
+    n = arguments.integer(workers, name, low=1)
+    limit = max_workers()
+    if n > limit:
+        raise InputError(f"{n} worker processes ({option}) are more than this machine runs usefully: at most "
+                         f"{limit}, {MAX_WORKERS_PER_CPU} per CPU of its {os.cpu_count() or 1}", field=name)
+    return n
+
+
+def check_scheduler(address: Any, name: str = "scheduler") -> str:
+    """A Dask scheduler's address checked without connecting: a string ``scheme://host:port`` (or
+    ``host:port``) of a scheme Dask knows (tcp, tls, ws, wss, inproc, ucx).
+
+    Raises
+    ------
+    InputError
+        Not a string, an unknown scheme, or no host; ``field`` is ``name``.
+    """
+    from ipeep import arguments
+
+    arguments.instance(address, name, str, "a Dask scheduler address such as tcp://host:8786")
+    try:
+        from distributed.comm.addressing import parse_address
+        from distributed.comm.registry import get_backend
+    except ImportError:
+        raise InputError("running on Dask needs dask.distributed: pip install 'ipeep[dask]'", field=name) from None
+    try:
+        scheme, location = parse_address(address)
+        get_backend(scheme)
+    except (ValueError, TypeError, ImportError) as exc:
+        raise InputError(f"{address!r} is not a Dask scheduler address (--scheduler tcp://host:8786): {exc}",
+                         field=name) from None
+    if not location.strip(":/"):
+        raise InputError(f"{address!r} names no host (--scheduler tcp://host:8786)", field=name)
+    return address
 
 
 def chunked(items: Sequence[T], size: int) -> list[list[T]]:
@@ -191,9 +243,7 @@ class PoolExecutor(Executor):
     """
 
     def __init__(self, workers: int | None = None):
-        workers = workers if workers is not None else (os.cpu_count() or 1)
-        if workers < 1:
-            raise InputError(f"workers must be at least 1, got {workers}", field="workers")
+        workers = check_workers(workers) if workers is not None else (os.cpu_count() or 1)
         self.workers = workers
         self.description = f"process pool of {workers}"
         methods = multiprocessing.get_all_start_methods()
@@ -370,25 +420,27 @@ class DaskExecutor(Executor):
     def __init__(self, scheduler: str | None = None, local_cluster: int | None = None):
         if (scheduler is None) == (local_cluster is None):
             raise InputError("give a scheduler address or a local cluster size, not both or neither")
+        if scheduler is not None:
+            check_scheduler(scheduler)
+        else:
+            check_workers(local_cluster, "local_cluster", "--local-cluster")
         try:
             from dask.distributed import Client, LocalCluster
         except ImportError:
             raise InputError("running on Dask needs dask.distributed: pip install 'ipeep[dask]'") from None
         self._cluster = None
         if local_cluster is not None:
-            if local_cluster < 1:
-                raise InputError(f"a local cluster needs at least 1 worker, got {local_cluster}",
-                                 field="local_cluster")
             self._cluster = LocalCluster(n_workers=local_cluster, threads_per_worker=1, processes=True,
                                          dashboard_address=None)
             address: Any = self._cluster
         else:
             address = scheduler
         try:
-            self._client = Client(address, timeout="20s")
-        except (OSError, TimeoutError) as exc:
+            self._client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S:g}s")
+        except (OSError, TimeoutError, ValueError) as exc:
             self.close()
-            raise InputError(f"cannot reach the Dask scheduler {scheduler!r}: {exc}", field="scheduler") from None
+            raise InputError(f"cannot reach the Dask scheduler {scheduler!r} (--scheduler) within "
+                             f"{SCHEDULER_TIMEOUT_S:g} s: {exc}", field="scheduler") from None
         self.workers = max(1, sum(self._client.nthreads().values()))
         where = "local cluster" if local_cluster is not None else f"scheduler {scheduler}"
         self.description = f"Dask {where} ({self.workers} workers)"
@@ -431,10 +483,12 @@ def make_executor(*, in_process: bool = False, workers: int | None = None, sched
     in_process : bool
         Run every chunk in this process, one after the other (:class:`InProcessExecutor`).
     workers : int, optional
-        Processes of the local pool (:class:`PoolExecutor`), at least 1; default the number of CPUs. Not used
-        by the other executors (a Dask cluster counts its own workers).
+        Processes of the local pool (:class:`PoolExecutor`), 1 to :func:`max_workers` (:data:`MAX_WORKERS_PER_CPU`
+        per CPU); default the number of CPUs. Not used by the other executors (a Dask cluster counts its own
+        workers).
     scheduler : str, optional
-        Address of a running Dask scheduler, e.g. ``tcp://host:8786`` (:class:`DaskExecutor`).
+        Address of a running Dask scheduler, e.g. ``tcp://host:8786`` (:class:`DaskExecutor`); one that does not
+        answer within :data:`SCHEDULER_TIMEOUT_S` is refused.
     local_cluster : int, optional
         Start a Dask ``LocalCluster`` of this many single-threaded worker processes instead.
 
@@ -445,8 +499,8 @@ def make_executor(*, in_process: bool = False, workers: int | None = None, sched
     Raises
     ------
     InputError
-        ``in_process`` together with a Dask option, both ``scheduler`` and ``local_cluster``, fewer than one
-        worker, or an unreachable scheduler.
+        ``in_process`` together with a Dask option, both ``scheduler`` and ``local_cluster``, a number of
+        workers that is not a whole number from 1 to :func:`max_workers`, a malformed or unreachable scheduler.
     """
     if scheduler is not None or local_cluster is not None:
         if in_process:

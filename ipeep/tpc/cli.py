@@ -48,25 +48,36 @@ def run(
                                                                      "limit (0: never)")] = 0.0,
 ) -> None:
     """Run a trainset over a corridor (appendix A) and print the figure A-3 summary."""
+    from ipeep import arguments
     from ipeep.errors import InputError
     from ipeep.io.output import write_json_atomic
     from ipeep.tpc import simulate
 
-    trainset = load_as(train, Trainset)
-    corridor = load_as(route, Corridor)
-    restrictions = []
-    if not civil_only and corridor.curves:
-        from ipeep.curves import curve_restrictions
-
-        restrictions = curve_restrictions(trainset, corridor)
+    step = arguments.number(step, "--step", low=0.01, high=60.0, unit="s")
+    load_factor = arguments.number(load_factor, "--load-factor", low=0.0, high=1.5, none=True)
+    coast_ratio = arguments.number(coast_ratio, "--coast-ratio", low=0.0, high=1.0)
     target = None
     if mode is Mode.time_allowance:
         if target_time is None:
             raise InputError("--mode time-allowance needs --target-time", field="--target-time")
         target = parse_quantity(target_time, "time", "--target-time")
+    elif target_time is not None:
+        raise InputError("a run time to meet needs --mode time-allowance (min-time runs as fast as it can)",
+                         field="--target-time")
+    if mode is Mode.time_allowance and coast_ratio:
+        raise InputError("--coast-ratio applies to --mode min-time (time-allowance chooses its own coasting)",
+                         field="--coast-ratio")
+    trainset = load_as(train, Trainset)
+    corridor = load_as(route, Corridor)
     control: dict[str, float] = {"coast_ratio": coast_ratio} if mode is Mode.min_time and coast_ratio else {}
-    result = simulate(trainset, corridor, restrictions=restrictions, load_factor=load_factor, step_s=step,
-                      mode=mode.value.replace("-", "_"), target_run_time_s=target, **control)
+    with arguments.reported_in(route, train):
+        restrictions = []
+        if not civil_only and corridor.curves:
+            from ipeep.curves import curve_restrictions
+
+            restrictions = curve_restrictions(trainset, corridor)
+        result = simulate(trainset, corridor, restrictions=restrictions, load_factor=load_factor, step_s=step,
+                          mode=mode.value.replace("-", "_"), target_run_time_s=target, **control)
     _print(result, units.value, mode=mode.value, curve_restrictions=len(restrictions))
     if json_path is not None:
         write_json_atomic(json_path, result.to_dict())

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from ipeep import arguments
 from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import PropulsionType, Trainset
@@ -306,15 +307,8 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
     ----------
     Sec. A.1.1 g (control philosophy), A.2 (TCM, IM, PDM) [1]_.
     """
-    unknown = sorted(set(control) - set(CONTROL_KEYS))
-    if unknown:
-        raise InputError(f"unknown control option(s) {unknown}; expected {', '.join(CONTROL_KEYS)}")
-    if not (math.isfinite(step_s) and 0.01 <= step_s <= 60.0):
-        raise InputError(f"step {step_s!r} s is outside [0.01, 60] s", field="step_s")
-    if mode not in ("min_time", "time_allowance"):
-        raise InputError(f"unknown mode {mode!r}; expected min_time or time_allowance", field="mode")
-    if mode == "time_allowance" and (target_run_time_s is None or not target_run_time_s > 0):
-        raise InputError("time_allowance mode needs a positive target_run_time_s", field="target_run_time_s")
+    restrictions, load_factor, step_s, target_run_time_s, control = _arguments(
+        trainset, corridor, restrictions, load_factor, step_s, mode, target_run_time_s, control)
     refine: list[tuple[float, float, int]] = []
     while True:
         setup = _setup(trainset, corridor, restrictions, load_factor, step_s, control, tuple(refine))
@@ -329,6 +323,49 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
                 raise
             half = setup.cap.length_m + REFINE_MARGIN_M
             refine.append((exc.position_m - half, exc.position_m + half, REFINE_FACTOR))
+
+
+CONTROL_BOUNDS = {
+    "cruise_speed_m_per_s": (0.0, 200.0, "m/s"),
+    "coast_ratio": (0.0, 1.0, ""),
+    "max_acceleration_m_per_s2": (0.0, 100.0, "m/s^2"),
+    "service_deceleration_m_per_s2": (0.0, 100.0, "m/s^2"),
+}
+"""Bounds of the control overrides: a cruising speed and the rates are positive (a train that cannot accelerate
+or brake cannot run) and within the physical ranges of :mod:`ipeep.units` (200 m/s, 100 m/s^2); the coast ratio is
+the fraction of the limit in [0, 1] (0: no coasting)."""
+
+
+def _arguments(trainset: Any, corridor: Any, restrictions: Any, load_factor: Any, step_s: Any, mode: Any,
+               target_run_time_s: Any, control: dict[str, Any]) -> tuple[Any, ...]:
+    """The arguments of :func:`simulate` checked (:mod:`ipeep.arguments`): ``InputError`` naming the parameter."""
+    hint = "load files with ipeep.load(path)"
+    if isinstance(trainset, Corridor) and isinstance(corridor, Trainset):
+        raise InputError("the arguments are swapped: simulate(trainset, corridor) takes the train first",
+                         field="trainset")
+    arguments.instance(trainset, "trainset", Trainset, "a Trainset", hint)
+    arguments.instance(corridor, "corridor", Corridor, "a Corridor", hint)
+    if restrictions is not None:
+        if isinstance(restrictions, str | bytes) or not isinstance(restrictions, Sequence):
+            arguments.instance(restrictions, "restrictions", (), "a list of SpeedRestriction or None")
+        for i, r in enumerate(restrictions):
+            arguments.instance(r, f"restrictions.{i}", SpeedRestriction, "a SpeedRestriction")
+    load_factor = arguments.number(load_factor, "load_factor", low=0.0, high=1.5, none=True)
+    step_s = arguments.number(step_s, "step_s", low=0.01, high=60.0, unit="s")
+    if mode not in ("min_time", "time_allowance"):
+        raise InputError(f"unknown mode {mode!r}; expected min_time or time_allowance", field="mode")
+    target_run_time_s = arguments.number(target_run_time_s, "target_run_time_s", low=0.0, high=3.2e9,
+                                         low_open=True, none=True, unit="s")
+    if mode == "time_allowance" and target_run_time_s is None:
+        raise InputError("time_allowance mode needs a positive target_run_time_s", field="target_run_time_s")
+    unknown = sorted(set(control) - set(CONTROL_KEYS))
+    if unknown:
+        raise InputError(f"unknown control option(s) {unknown}; expected {', '.join(CONTROL_KEYS)}")
+    checked = {}
+    for key, value in control.items():
+        low, high, unit = CONTROL_BOUNDS[key]
+        checked[key] = arguments.number(value, key, low=low, high=high, low_open=key != "coast_ratio", unit=unit)
+    return restrictions, load_factor, step_s, target_run_time_s, checked
 
 
 def _setup(trainset: Trainset, corridor: Corridor, restrictions: Sequence[SpeedRestriction] | None,

@@ -309,6 +309,23 @@ def journal_for(report_dir: str | Path, fingerprint: str) -> Path:
     return report_dir.with_name(f"{report_dir.name}.{JOURNAL_PREFIX}-{fingerprint[:12]}.jsonl")
 
 
+MAX_DRAWS = 100_000
+"""Most draws one run may take: each draw runs the review's models for every train (seconds of work), so this is
+days of a workstation's time, and its design and results stay well within a workstation's memory."""
+MAX_SEED = 2**63 - 1
+"""Largest seed of the design (seeds are non-negative integers, :func:`numpy.random.default_rng`)."""
+
+
+def check_draws(n: Any, seed: Any, *, names: tuple[str, str] = ("n", "seed")) -> tuple[int, int]:
+    """The number of draws and the seed checked (:mod:`ipeep.arguments`): whole numbers in [1,
+    :data:`MAX_DRAWS`] and [0, :data:`MAX_SEED`]; ``names`` are the parameters' (or options') names for the
+    message."""
+    from ipeep import arguments
+
+    return (arguments.integer(n, names[0], low=1, high=MAX_DRAWS),
+            arguments.integer(seed, names[1], low=0, high=MAX_SEED))
+
+
 def run_uncertainty(loaded: LoadedStudy, n: int, *, seed: int = 0, candidates: list[str] | None = None,
                     executor: Any = None, journal: str | Path | None = None, report_dir: str | Path | None = None,
                     paired: bool = True, until: str | None = None,
@@ -320,9 +337,9 @@ def run_uncertainty(loaded: LoadedStudy, n: int, *, seed: int = 0, candidates: l
     loaded : LoadedStudy
         The study (:func:`ipeep.io.study.load_study`).
     n : int
-        Number of draws.
+        Number of draws, 1 to :data:`MAX_DRAWS`.
     seed : int
-        Seed of the design.
+        Seed of the design, a non-negative integer.
     candidates : list of str, optional
         Review only these candidates (the baseline always).
     executor : Executor, optional
@@ -344,10 +361,13 @@ def run_uncertainty(loaded: LoadedStudy, n: int, *, seed: int = 0, candidates: l
     InputError
         Bad uncertainty entries, an unknown candidate, or a journal held by another run.
     """
+    from ipeep import arguments
     from ipeep.review.process import steps_until
     from ipeep.sweep.executors import InProcessExecutor, chunked, default_chunk_size
     from ipeep.sweep.store import Journal
 
+    arguments.instance(loaded, "loaded", LoadedStudy, "a loaded study (ipeep.load_study(path))")
+    n, seed = check_draws(n, seed)
     names = [t.name for t in loaded.candidates]
     if candidates:
         unknown = [c for c in candidates if c not in names]

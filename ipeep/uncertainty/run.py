@@ -18,9 +18,9 @@ def review_uncertainty(review: Any, n: int, *, seed: int = 0, scheduler: str | N
     review : Review
         The deterministic review (:func:`ipeep.review.process.review_study`).
     n : int
-        Number of draws.
+        Number of draws, 1 to :data:`ipeep.uncertainty.draws.MAX_DRAWS` (100,000).
     seed : int
-        Seed of the Latin-hypercube design.
+        Seed of the Latin-hypercube design, a non-negative integer.
     scheduler : str, optional
         A running Dask scheduler's address; default the local process pool.
     workers : int, optional
@@ -41,10 +41,21 @@ def review_uncertainty(review: Any, n: int, *, seed: int = 0, scheduler: str | N
     Returns
     -------
     UncertaintySummary
+
+    Raises
+    ------
+    InputError
+        ``review`` is not a review, ``n`` or ``seed`` is not a whole number within its bounds, a bad executor
+        option (:func:`ipeep.sweep.executors.make_executor`), or the draws' own input problems.
     """
+    from ipeep import arguments
+    from ipeep.review.record import Review
     from ipeep.sweep.executors import make_executor
-    from ipeep.uncertainty.draws import run_uncertainty
+    from ipeep.uncertainty.draws import check_draws, run_uncertainty
     from ipeep.uncertainty.summary import summarize
+
+    arguments.instance(review, "review", Review, "a Review (ipeep.review_study(...))")
+    n, seed = check_draws(n, seed)
 
     with make_executor(in_process=in_process, workers=workers, scheduler=scheduler,
                        local_cluster=local_cluster) as executor:
