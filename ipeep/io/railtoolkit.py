@@ -125,9 +125,10 @@ class TrainRunsTrain:
         return a, b, c
 
 
-def _document(path: str | Path, schema: str) -> dict[str, Any]:
+def _document(path: str | Path, schema: str, data: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The file's mapping (``data`` if the caller has read it already), refused unless it declares ``schema``."""
     file = str(path)
-    data = load_document(path)
+    data = load_document(path) if data is None else data
     for key in ("schema", "schema_version"):
         if key not in data:
             raise InputError(f"missing field (a railtoolkit file names its schema {schema!r}, "
@@ -157,7 +158,7 @@ def _pick(items: Any, key: str, wanted: str | None, file: str, notes: list[str])
     raise InputError(f"no entry with id {wanted!r} (ids: {[it.get('id') for it in items]})", field=key, file=file)
 
 
-def import_path(path: str | Path, path_id: str | None = None) -> Imported:
+def import_path(path: str | Path, path_id: str | None = None, *, data: dict[str, Any] | None = None) -> Imported:
     """Read a railtoolkit running path into an ipeep corridor.
 
     Sections keep the source's positions, speed limits and path resistances; the path resistance [permille]
@@ -171,6 +172,8 @@ def import_path(path: str | Path, path_id: str | None = None) -> Imported:
         The running-path YAML (or JSON) file.
     path_id : str, optional
         The ``id`` of the path to import; default the first.
+    data : dict, optional
+        The file's contents when already read (:func:`ipeep.io.loader.load_document`), so it is parsed once.
 
     Raises
     ------
@@ -178,7 +181,7 @@ def import_path(path: str | Path, path_id: str | None = None) -> Imported:
         Wrong or missing schema fields, malformed sections (naming file and element).
     """
     file = str(path)
-    data = _document(path, PATH_SCHEMA)
+    data = _document(path, PATH_SCHEMA, data)
     notes: list[str] = []
     index, entry = _pick(data.get("paths"), "paths", path_id, file, notes)
     where = f"paths.{index}"
@@ -322,7 +325,8 @@ def _axles(m_td: float, m_t: float) -> tuple[int, int]:
 
 
 def import_rolling_stock(path: str | Path, train_id: str | None = None,
-                         line_voltage: str = "15 kV", line_frequency: str = "16.7 Hz") -> Imported:
+                         line_voltage: str = "15 kV", line_frequency: str = "16.7 Hz", *,
+                         data: dict[str, Any] | None = None) -> Imported:
     """Read a railtoolkit rolling-stock file (one train's formation) into an ipeep trainset.
 
     See the module for the resistance, mass and rotating-mass conversion. The tractive effort table is
@@ -338,6 +342,8 @@ def import_rolling_stock(path: str | Path, train_id: str | None = None,
         The ``id`` of the train to import; default the first.
     line_voltage, line_frequency : str
         Line supply of an electric unit (railtoolkit gives none; default German 15 kV 16.7 Hz).
+    data : dict, optional
+        The file's contents when already read, so it is parsed once.
 
     Raises
     ------
@@ -345,7 +351,7 @@ def import_rolling_stock(path: str | Path, train_id: str | None = None,
         Wrong or missing schema fields, unknown vehicles, a formation TrainRuns.jl cannot model.
     """
     file = str(path)
-    data = _document(path, STOCK_SCHEMA)
+    data = _document(path, STOCK_SCHEMA, data)
     notes: list[str] = []
     index, train = _pick(data.get("trains"), "trains", train_id, file, notes)
     require(train, ("name", "id", "formation"), f"trains.{index}", file)
@@ -452,7 +458,7 @@ def import_rolling_stock(path: str | Path, train_id: str | None = None,
 
 def import_file(path: str | Path) -> Imported:
     """Import a railtoolkit file: a running path or rolling stock according to its ``schema``."""
-    data = load_document(path)
+    data = load_document(path)  # read and parsed once (a long running path is megabytes of YAML)
     if data.get("schema") == STOCK_SCHEMA or "vehicles" in data or "trains" in data:
-        return import_rolling_stock(path)
-    return import_path(path)
+        return import_rolling_stock(path, data=data)
+    return import_path(path, data=data)

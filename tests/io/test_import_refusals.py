@@ -166,3 +166,33 @@ def test_ttobench_train_values_are_named_by_their_own_field(tmp_path, key, value
     src.write_text(json.dumps(data))
     text = _refused("ttobench", src, tmp_path / "x.yaml", f"{src}: {field}", words)
     assert "max reg braking force" not in text
+
+
+@needs_railtoolkit
+@pytest.mark.parametrize("name", ["paths/realworld.yaml", "trains/local.yaml"])
+def test_railtoolkit_file_is_parsed_once(monkeypatch, name):
+    from ipeep.io import railtoolkit
+
+    calls = []
+    real = railtoolkit.load_document
+
+    def counting(path):
+        calls.append(path)
+        return real(path)
+
+    monkeypatch.setattr(railtoolkit, "load_document", counting)
+    railtoolkit.import_file(RAILTOOLKIT / name)
+    assert len(calls) == 1
+
+
+@needs_railtoolkit
+def test_imported_yaml_is_exactly_what_safe_dump_writes():
+    from ipeep.io import railtoolkit
+    from ipeep.io.importing import Imported
+
+    result = railtoolkit.import_file(RAILTOOLKIT / "paths" / "realworld.yaml")
+    odd = {"provenance": {"format": "x", "notes": "Brünger, Dahlhaus: « 1 € » " * 20},
+           "names": ["Zürich HB", "ÅÄÖ", "yes", "1e3", "", "- dash", "a: b", "12:30"], "n": [1.5e-300, 0.1, 3]}
+    for document in (result.document, odd):
+        text = yaml.safe_dump(document, sort_keys=False, allow_unicode=True, width=110)
+        assert Imported(document, result.model, ()).to_yaml().split("\n", 1)[1] == text
