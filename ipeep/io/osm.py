@@ -561,7 +561,7 @@ def _note(notes: list[str], values: set[Any], message: str) -> None:
     """Add ``message`` with ``{}`` replaced by the sorted ``values`` to ``notes``, if there are any values (a value
     spelling NaN or infinity shown as :data:`NOT_FINITE_TAG`)."""
     if values:
-        notes.append(message.format("[" + ", ".join(sorted({_shown(v) for v in values})) + "]"))
+        notes.append(message.format("[" + ", ".join(dict.fromkeys(_shown(v) for v in sorted(values))) + "]"))
 
 
 def _gauge(route_ways: list[tuple[int, dict[str, str]]], file: str, notes: list[str]) -> float | None:
