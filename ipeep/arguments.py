@@ -14,10 +14,13 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from ipeep.errors import InputError
+from ipeep.errors import InputError, OutputError
 
 
 def _shown(value: Any) -> str:
+    name = getattr(value, "name", None)
+    if isinstance(name, str) and not isinstance(value, str | bytes):  # a model: its name, not its long repr
+        return repr(name)
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
@@ -113,16 +116,23 @@ def reported_in(route: Any, train: Any = None) -> Iterator[None]:
 
     Parameters
     ----------
-    route, train : str or Path
-        The files (or bundled names, resolved as the CLI resolves them) the command loaded.
+    route : str or Path
+        The route's file (or bundled name, resolved as the CLI resolves it).
+    train : str or Path, or a list of them, optional
+        The train's file; of several trains (``ipeep compare``), the one at the error's ``train_index``.
     """
     try:
         yield
+    except OutputError:  # an output's problem (a path, a non-finite result): in no input file
+        raise
     except InputError as exc:
         from ipeep.io.loader import find_input
         from ipeep.model.corridor import Corridor
         from ipeep.model.trainset import Trainset
 
+        if isinstance(train, list | tuple):
+            index = getattr(exc, "train_index", 0 if len(train) == 1 else None)
+            train = train[index] if index is not None else None
         by_field: dict[str, str] = {}
         if train is not None:
             train_file = str(find_input(train, "trainsets"))

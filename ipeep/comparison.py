@@ -30,7 +30,7 @@ from ipeep.cliutil import (
     load_as,
     output_option,
 )
-from ipeep.errors import InputError
+from ipeep.errors import InputError, Problem
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
 from ipeep.tpc.run import DEFAULT_STEP_S, Run, simulate
@@ -140,14 +140,38 @@ def compare(trainsets: Sequence[Trainset], corridor: Corridor, *, civil_only: bo
     Raises
     ------
     InputError
-        No trainset, more than :data:`MAX_TRAINS`, or a run the corridor refuses.
+        Not a list of trainsets and a corridor, no trainset, more than :data:`MAX_TRAINS`, a bad ``step_s`` or
+        ``load_factor``, or a run the corridor refuses (the error's ``train_index`` says whose).
     """
+    from ipeep import arguments
+
+    hint = "load files with ipeep.load(path)"
+    if isinstance(trainsets, Trainset):
+        raise InputError("expected a list of trainsets, not one trainset: compare([train, ...], corridor)",
+                         field="trainsets")
+    if isinstance(trainsets, str | bytes) or not isinstance(trainsets, Sequence):
+        arguments.instance(trainsets, "trainsets", (), "a list of Trainset", hint)
     if not trainsets:
-        raise InputError("compare needs at least one trainset")
+        raise InputError("compare needs at least one trainset", field="trainsets")
     if len(trainsets) > MAX_TRAINS:
-        raise InputError(f"compare takes at most {MAX_TRAINS} trainsets, got {len(trainsets)}")
+        raise InputError(f"compare takes at most {MAX_TRAINS} trainsets, got {len(trainsets)}", field="trainsets")
+    for i, ts in enumerate(trainsets):
+        arguments.instance(ts, f"trainsets.{i}", Trainset, "a Trainset", hint)
+    arguments.instance(corridor, "corridor", Corridor, "a Corridor", hint)
+    arguments.instance(civil_only, "civil_only", bool, "True or False")
+    step_s = arguments.number(step_s, "step_s", low=0.01, high=60.0, unit="s")
+    load_factor = arguments.number(load_factor, "load_factor", low=0.0, high=1.5, none=True)
     civil = {"restrictions": []} if civil_only else {}  # by default simulate applies the curve speeds itself
-    runs = [simulate(ts, corridor, step_s=step_s, load_factor=load_factor, **civil) for ts in trainsets]
+    runs = []
+    for i, ts in enumerate(trainsets):
+        try:
+            runs.append(simulate(ts, corridor, step_s=step_s, load_factor=load_factor, **civil))
+        except InputError as exc:
+            if len(trainsets) > 1:  # say whose run it is
+                exc = type(exc)([Problem(f"running {ts.name!r}: {p.message}", p.field, p.file)
+                                 for p in exc.problems])
+            exc.train_index = i  # for the CLI to name the train's file
+            raise exc from None
     labels, seen = [], {}
     for ts in trainsets:  # the same trainset twice gets a number, so the table's index stays unique
         seen[ts.name] = seen.get(ts.name, 0) + 1
@@ -183,10 +207,15 @@ def cli(
 
     if len(files) < 2:
         raise InputError("give one or more trainsets and then the corridor: ipeep compare TRAIN... ROUTE")
+    from ipeep import arguments
+
+    step = arguments.number(step, "--step", low=0.01, high=60.0, unit="s")
+    load_factor = arguments.number(load_factor, "--load-factor", low=0.0, high=1.5, none=True)
     corridor = load_as(files[-1], Corridor)
     trainsets = [load_as(f, Trainset) for f in files[:-1]]
     step_kw = parse_step(every) if every else {}
-    result = compare(trainsets, corridor, civil_only=civil_only, step_s=step, load_factor=load_factor)
+    with arguments.reported_in(files[-1], files[:-1]):
+        result = compare(trainsets, corridor, civil_only=civil_only, step_s=step, load_factor=load_factor)
     _print(result, units.value)
     if json_path is not None:
         write_json_atomic(json_path, result.to_dict())

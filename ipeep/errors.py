@@ -69,10 +69,11 @@ class InputError(ValueError):
     def in_files(self, default: str, by_field: Mapping[str, str] | None = None) -> InputError:
         """Return a copy (of the same class) whose problems without a file name are attributed to the file
         ``by_field`` gives for the first part of their field (e.g. the train's file for ``braking.*``), else to
-        ``default`` (e.g. the route's file, for a run that stalls on one of its grades)."""
+        ``default`` (e.g. the route's file, for a run that stalls on one of its grades). A problem with a
+        command-line option (a field ``--...``) stays without a file."""
         by_field = by_field or {}
-        problems = [Problem(p.message, p.field, p.file or by_field.get(p.field.split(".")[0], default))
-                    for p in self.problems]
+        problems = [p if p.file or p.field.startswith("--") else
+                    Problem(p.message, p.field, by_field.get(p.field.split(".")[0], default)) for p in self.problems]
         try:
             return type(self)(problems)
         except TypeError:  # a subclass with another signature

@@ -23,14 +23,16 @@ def check(
     units: UnitsOption = Units.us,
 ) -> None:
     """Check a trainset against a corridor: compatibility items a-j, table 2-4 strength, modifications."""
+    from ipeep.arguments import reported_in
     from ipeep.criteria import assess_crashworthiness, check_compatibility, modify_for_north_america
     from ipeep.io.output import write_json_atomic
 
     trainset = load_as(train, Trainset)
     corridor = load_as(route, Corridor)
-    compat = check_compatibility(trainset, corridor)
-    crash = assess_crashworthiness(trainset)
-    modified, mods = modify_for_north_america(trainset, corridor)
+    with reported_in(route, train):
+        compat = check_compatibility(trainset, corridor)
+        crash = assess_crashworthiness(trainset)
+        modified, mods = modify_for_north_america(trainset, corridor)
     if json_path is not None:
         write_json_atomic(json_path, {
             "compatibility": compat.to_dict(), "crashworthiness": crash.to_dict(),

@@ -105,20 +105,23 @@ def curve_speeds(
 ) -> None:
     """Curve speed restrictions (appendix B): unbalance, one-third rule, passenger comfort, track; the most
     restrictive flagged, and the lowest over all trains per curve."""
+    from ipeep import arguments
     from ipeep.errors import InputError
     from ipeep.io.output import write_csv_atomic, write_json_atomic
 
     if len(files) < 2:
         raise InputError("give at least one TRAIN file and a ROUTE file")
+    g_max = arguments.number(g_max, "--g-max", low=0.0, high=1.0, low_open=True)
     trains = [load_as(path, Trainset) for path in files[:-1]]
     corridor = load_as(files[-1], Corridor)
-    table = curve_table(trains, corridor, limit=limit.value, g_max=g_max, include_passenger=passenger)
-    if not table.curves:
-        console.print(f"{corridor.name}: no curves", highlight=False)
-    else:
-        for i in range(len(table.vehicles)):
-            _print(_vehicle_table(table, i, units.value))
-        _print(_lowest_table(table, units.value))
+    with arguments.reported_in(files[-1], files[:-1]):
+        table = curve_table(trains, corridor, limit=limit.value, g_max=g_max, include_passenger=passenger)
+        if not table.curves:
+            console.print(f"{corridor.name}: no curves", highlight=False)
+        else:
+            for i in range(len(table.vehicles)):
+                _print(_vehicle_table(table, i, units.value))
+            _print(_lowest_table(table, units.value))
     if json_path is not None:
         write_json_atomic(json_path, table.to_dict())
     if csv_path is not None:

@@ -11,7 +11,7 @@ import typer
 from rich.table import Table
 
 from ipeep.cliutil import JsonOption, UnitsOption, command, console, load_vehicle_or_trainset, output_option
-from ipeep.errors import InputError
+from ipeep.errors import InputError, Problem
 from ipeep.units import INCH_M, display, parse_quantity
 
 
@@ -97,46 +97,96 @@ def curving(
     units: UnitsOption = "us",
 ) -> None:
     """Steady-state curving forces of a two-axle truck and the safety criteria of sec. 2.5 (appendix C)."""
-    from ipeep.cliutil import load_as
-    from ipeep.curving.safety import assess_curving
+    from ipeep.cliutil import input_path, load_as
+    from ipeep.curving.safety import check_coupler_force
     from ipeep.io.output import write_json_atomic
     from ipeep.model.corridor import Corridor
 
     units = getattr(units, "value", units)
+    e = parse_quantity(superelevation, "small_length", "--superelevation")
+    buff_n = check_coupler_force(parse_quantity(buff, "force", "--buff"), "--buff")
+    v_given = parse_quantity(speed, "speed", "--speed") if speed is not None else None
     vehicles, trainset = _vehicles(vehicle_file)
     corridor = load_as(route, Corridor) if route is not None else None
     rail = rail or (corridor.rail if corridor is not None else "cwr")
     ties = ties or (corridor.ties if corridor is not None else "compacted")
-    e = parse_quantity(superelevation, "small_length", "--superelevation")
-    buff_n = parse_quantity(buff, "force", "--buff")
-    v_given = parse_quantity(speed, "speed", "--speed") if speed is not None else None
     load_factor = trainset.operation.load_factor if trainset is not None else 0.0
-    out: dict = {"vehicles": []}
-    for vehicle in vehicles:
-        entry: dict = {"vehicle": vehicle.name}
-        if corridor is not None:
-            entry["curves"] = _route_rows(vehicle, trainset, corridor, v_given, rail, ties, wind, buff_n,
-                                          load_factor, units)
-        else:
-            if curve is None or v_given is None:
-                raise InputError("give --curve and --speed (or --route)", field="--curve")
-            radius = _curve_radius(curve)
-            a = assess_curving(vehicle, radius, e, v_given, rail=rail, ties=ties, wind=wind, buff_force_n=buff_n,
-                               load_factor=load_factor)
-            console.print(f"[bold]{vehicle.name}[/]: radius {display(radius, 'length', units, 0)}, superelevation "
-                          f"{display(e, 'small_length', units, 2)}, speed {display(v_given, 'speed', units)}, "
-                          f"unbalance {display(a.unbalance_m, 'small_length', units, 2)} -> [bold]{a.verdict}[/]",
-                          highlight=False)
-            console.print(_criteria_table(a, units, "curving safety criteria (sec. 2.5)"))
-            console.print(_wheel_table(a.results[1 if trailing else 0], units))
-            for note in a.results[0].notes:
-                console.print(f"note: {note}", highlight=False)
-            entry["assessment"] = a.to_dict()
-        if sweep:
-            entry["safety_map"] = _sweep(vehicle, e, rail, ties, wind, buff_n, corridor, load_factor, plot)
-        out["vehicles"].append(entry)
+    # a problem the models find names its file: the route's for its curves, else the vehicle's (or train's)
+    route_file = str(input_path(route, "corridors")) if route is not None else ""
+    try:
+        out = _assess_all(vehicles, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor,
+                          units, trailing, sweep, plot)
+    except InputError as exc:
+        by_field = dict.fromkeys(("curves", "effective_gauge", "rail_lateral_stiffness"), route_file) if route_file \
+            else {}
+        raise exc.in_files(str(input_path(vehicle_file, "trainsets")), by_field) from None
     if json_path is not None:
         write_json_atomic(json_path, out)
+
+
+def _overturns(assessment) -> bool:
+    """Whether a wheel is unloaded (vertical load <= 0): its L/V, and so the criteria, have no finite value."""
+    return not all(math.isfinite(c.value) and math.isfinite(c.margin) for c in assessment.criteria)
+
+
+def _assess_all(vehicles, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor, units,
+                trailing, sweep, plot) -> dict:
+    """Assess each vehicle (one curve, or every curve of the route) and print the tables; the JSON data."""
+    out: dict = {"vehicles": []}
+    for vehicle in vehicles:
+        try:
+            out["vehicles"].append(_assess_one(vehicle, trainset, corridor, curve, e, v_given, rail, ties, wind,
+                                               buff_n, load_factor, units, trailing, sweep, plot))
+        except InputError as exc:
+            raise _in_vehicle_type(exc, vehicle, trainset) from None
+    return out
+
+
+def _in_vehicle_type(exc: InputError, vehicle, trainset) -> InputError:
+    """``exc`` with the fields of the vehicle's own data (``suspension.*``) under its entry of the trainset's
+    ``vehicle_types``, where the file holds them."""
+    from ipeep.model.vehicle import Vehicle
+
+    key = next((k for k, v in trainset.vehicle_types.items() if v is vehicle or v.name == vehicle.name), None) \
+        if trainset is not None else None
+    if key is None:
+        return exc
+    own = set(Vehicle.model_fields)
+    return InputError([Problem(p.message, f"vehicle_types.{key}.{p.field}", p.file)
+                       if p.field.split(".")[0] in own else p for p in exc.problems])
+
+
+def _assess_one(vehicle, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor, units,
+                trailing, sweep, plot) -> dict:
+    """One vehicle's assessment, printed; its JSON data."""
+    from ipeep.curving.safety import assess_curving
+
+    entry: dict = {"vehicle": vehicle.name}
+    if corridor is not None:
+        entry["curves"] = _route_rows(vehicle, trainset, corridor, v_given, rail, ties, wind, buff_n,
+                                      load_factor, units)
+    else:
+        if curve is None or v_given is None:
+            raise InputError("give --curve and --speed (or --route)", field="--curve")
+        radius = _curve_radius(curve)
+        a = assess_curving(vehicle, radius, e, v_given, rail=rail, ties=ties, wind=wind, buff_force_n=buff_n,
+                           load_factor=load_factor)
+        if _overturns(a):
+            raise InputError(f"{vehicle.name} overturns at {display(v_given, 'speed', units)} on this curve: a "
+                             f"wheel is unloaded (vertical load <= 0), so its L/V has no finite value; check "
+                             f"--speed, --superelevation, --buff and suspension.carbody_cg_height", field="--speed")
+        console.print(f"[bold]{vehicle.name}[/]: radius {display(radius, 'length', units, 0)}, superelevation "
+                      f"{display(e, 'small_length', units, 2)}, speed {display(v_given, 'speed', units)}, "
+                      f"unbalance {display(a.unbalance_m, 'small_length', units, 2)} -> [bold]{a.verdict}[/]",
+                      highlight=False)
+        console.print(_criteria_table(a, units, "curving safety criteria (sec. 2.5)"))
+        console.print(_wheel_table(a.results[1 if trailing else 0], units))
+        for note in a.results[0].notes:
+            console.print(f"note: {note}", highlight=False)
+        entry["assessment"] = a.to_dict()
+    if sweep:
+        entry["safety_map"] = _sweep(vehicle, e, rail, ties, wind, buff_n, corridor, load_factor, plot)
+    return entry
 
 
 def _train_speeds(vehicle, trainset, corridor) -> tuple[list[float], list[str]]:
@@ -182,9 +232,17 @@ def _route_rows(vehicle, trainset, corridor, v_given, rail, ties, wind, buff_n, 
         table.add_column(col)
     rows = []
     for k, (c, v, source) in enumerate(zip(corridor.curves, speeds, sources, strict=True)):
-        a = assess_curving(params, c.radius_m, c.superelevation, v, rail=rail, ties=ties, wind=wind,
-                           buff_force_n=buff_n, models=models)
         name = c.name or f"curve {k + 1}"
+        try:
+            a = assess_curving(params, c.radius_m, c.superelevation, v, rail=rail, ties=ties, wind=wind,
+                               buff_force_n=buff_n, models=models)
+        except InputError as exc:  # a problem of this curve's: name it
+            raise InputError([Problem(f"{name}: {p.message}", f"curves.{k}", p.file) if not p.field.startswith("--")
+                              else p for p in exc.problems]) from None
+        if _overturns(a):
+            raise InputError(f"{vehicle.name} overturns in {name} at {display(v, 'speed', units)} ({source}): a "
+                             f"wheel is unloaded (vertical load <= 0), so its L/V has no finite value; check the "
+                             f"curve's data, --buff and suspension.carbody_cg_height", field=f"curves.{k}")
         table.add_row(name, display(c.radius_m, "length", units, 0),
                       display(c.superelevation, "small_length", units, 2), display(v, "speed", units), source,
                       display(a.unbalance_m, "small_length", units, 2),

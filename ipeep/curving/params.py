@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ipeep.curves.vehicle import loaded_carbody_mass, suspension_parameters
 from ipeep.curving.truck import TruckParams
+from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
 from ipeep.units import INCH_M
@@ -15,6 +16,27 @@ DEFAULT_SIDE_HEIGHT_M = 3.5
 DEFAULT_COUPLER_HEIGHT_M = 34.5 * INCH_M
 """AAR standard coupler height above top of rail, the buff force height when none is given."""
 DEFAULT_PASSENGER_MASS_KG = 80.0
+
+
+MAX_CARBODY_CG_HEIGHT_M = 3.5
+"""Highest carbody centre of gravity above the rail the curving model takes [m], well above any rail vehicle's
+(bilevel coaches about 2.1 m, a loaded double-stack car about 2.9 m): higher, the car overturns at any unbalance
+and its wheels' L/V has no finite value."""
+
+
+def check_cg_height(vehicle: Vehicle) -> None:
+    """Refuse a carbody centre of gravity above the carbody (``clearance.height``, when stated) or above
+    :data:`MAX_CARBODY_CG_HEIGHT_M`, naming ``suspension.carbody_cg_height``."""
+    s = vehicle.suspension
+    if s is None:
+        return
+    top, what = MAX_CARBODY_CG_HEIGHT_M, f"the curving model's limit of {MAX_CARBODY_CG_HEIGHT_M:g} m"
+    if vehicle.clearance is not None and vehicle.clearance.height < top:
+        top = vehicle.clearance.height
+        what = f"the carbody's height (clearance.height, {top:.2f} m)"
+    if s.carbody_cg_height >= top:
+        raise InputError(f"the carbody's centre of gravity {s.carbody_cg_height:.2f} m above the rail is not below "
+                         f"{what}", field="suspension.carbody_cg_height")
 
 
 def curving_params_from_model(vehicle: Vehicle, *, corridor: Corridor | None = None, load_factor: float = 0.0,
@@ -53,7 +75,8 @@ def curving_params_from_model(vehicle: Vehicle, *, corridor: Corridor | None = N
     Raises
     ------
     InputError
-        The vehicle has no ``suspension`` block, or a load factor outside ``[0, 1.5]``.
+        The vehicle has no ``suspension`` block, a load factor outside ``[0, 1.5]``, or a carbody centre of
+        gravity above the carbody (:func:`check_cg_height`).
 
     References
     ----------
@@ -61,6 +84,7 @@ def curving_params_from_model(vehicle: Vehicle, *, corridor: Corridor | None = N
     """
     carbody_mass = loaded_carbody_mass(vehicle, load_factor, passenger_mass_kg, model="the curving model")
     s = vehicle.suspension
+    check_cg_height(vehicle)
     gauge = corridor.effective_gauge if corridor is not None else DEFAULT_EFFECTIVE_GAUGE_M
     side_area = s.side_area if s.side_area is not None else vehicle.length * DEFAULT_SIDE_HEIGHT_M
     buff_height = s.buff_height if s.buff_height is not None else (

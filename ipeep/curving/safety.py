@@ -350,6 +350,26 @@ def _criteria_columns(lateral_n: np.ndarray, vertical_n: np.ndarray, static: np.
                           where=np.array([w[2] for w in worst]))
 
 
+MAX_COUPLER_FORCE_N = 1_000_000 * LBF_N
+"""Largest coupler force (buff or draft) the curving model takes [N], 1,000,000 lbf: beyond the strength of any
+coupler and carbody end (49 CFR 238.203 asks passenger equipment for 800,000 lbf of static buff strength; a
+type E or F coupler breaks in draft below 1,000,000 lbf). Larger forces unload wheels until the model has no
+finite L/V."""
+
+
+def check_coupler_force(force_n: Any, name: str = "buff_force_n") -> float:
+    """A coupler force [N] checked (:mod:`ipeep.arguments`): a finite number within
+    ±:data:`MAX_COUPLER_FORCE_N`; ``name`` the parameter (or option) for the message."""
+    from ipeep import arguments
+
+    force = arguments.number(force_n, name, unit="N")
+    if abs(force) > MAX_COUPLER_FORCE_N * (1.0 + 1e-12):  # (1,000,000 lbf itself, converted, is taken)
+        raise InputError(f"a coupler force of {force / LBF_N:,.0f} lbf ({force:,.0f} N) is beyond any coupler's or "
+                         f"carbody's strength: at most {MAX_COUPLER_FORCE_N / LBF_N:,.0f} lbf of buff or draft",
+                         field=name)
+    return force
+
+
 def _params(vehicle: Vehicle | TruckParams, corridor: Corridor | None, load_factor: float) -> TruckParams:
     if isinstance(vehicle, TruckParams):
         return vehicle
@@ -554,6 +574,7 @@ def _assess(vehicles, radii_m, superelevations_m, speeds_m_per_s, keep: str | No
     (``keep`` None), or only each problem's governing vehicle's (``keep`` "governing")."""
     from ipeep.curving.modern import checks_of, curve_transition_comfort, modern_columns
 
+    buff_force_n = check_coupler_force(buff_force_n)
     if models is None:
         params = [_params(v, corridor, load_factor) for v in vehicles]
         models = [(truck_model(p, leading=True), truck_model(p, leading=False)) for p in params]

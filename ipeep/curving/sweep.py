@@ -8,8 +8,8 @@ from typing import Literal
 import numpy as np
 
 from ipeep.curves.unbalance import unbalance_speed
-from ipeep.curving.safety import CRITERIA, _params, criteria_arrays
-from ipeep.curving.truck import WIND_PRESSURE_PA, truck_model
+from ipeep.curving.safety import CRITERIA, _params, check_coupler_force, criteria_arrays
+from ipeep.curving.truck import MIN_CURVE_RADIUS_M, WIND_PRESSURE_PA, truck_model
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
@@ -114,8 +114,9 @@ def safety_map(vehicle: Vehicle, radii_m: np.ndarray, unbalances_m: np.ndarray |
     if (unbalances_m is None) == (speeds_m_per_s is None):
         raise InputError("give exactly one of unbalances or speeds", field="unbalances")
     radii = np.atleast_1d(np.asarray(radii_m, dtype=float))
-    if radii.size == 0 or np.any(~np.isfinite(radii)) or np.any(radii <= 0):
-        raise InputError("radii must be positive", field="radii")
+    if radii.size == 0 or np.any(~np.isfinite(radii)) or np.any(radii < MIN_CURVE_RADIUS_M):
+        raise InputError(f"radii must be finite and at least {MIN_CURVE_RADIUS_M:g} m (50 ft)", field="radii")
+    buff_force_n = check_coupler_force(buff_force_n)
     params = _params(vehicle, corridor, load_factor)
     gauge = params.gauge
     axis = "unbalance" if unbalances_m is not None else "speed"

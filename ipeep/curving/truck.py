@@ -1024,12 +1024,34 @@ def _check_adhesion_limit(adhesion_limit: str) -> None:
                          field="adhesion_limit")
 
 
+MIN_CURVE_RADIUS_M = 15.24
+"""Smallest curve radius the curving model takes [m]: 50 ft, where a 100-ft chord spans the half circle (the
+degree of curve of the track-shift limit has no meaning below it, and no passenger track is that sharp)."""
+MAX_CURVING_SPEED_M_PER_S = 200.0
+"""Highest speed the curving model takes [m/s] (the physical range of a speed, :mod:`ipeep.units`)."""
+
+
 def _columns(radii_m, superelevations_m, speeds_m_per_s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    radii = np.atleast_1d(np.asarray(radii_m, dtype=float))
-    cants = np.atleast_1d(np.asarray(superelevations_m, dtype=float))
-    speeds = np.atleast_1d(np.asarray(speeds_m_per_s, dtype=float))
+    """The problems' radii, superelevations and speeds as equal 1-D float arrays, each checked: finite numbers,
+    radii from :data:`MIN_CURVE_RADIUS_M`, speeds in [0, :data:`MAX_CURVING_SPEED_M_PER_S`]."""
+    columns = []
+    for values, name in ((radii_m, "radius_m"), (superelevations_m, "superelevation_m"),
+                         (speeds_m_per_s, "speed_m_per_s")):
+        try:
+            column = np.atleast_1d(np.asarray(values, dtype=float))
+        except (TypeError, ValueError):
+            raise InputError(f"expected real numbers, not {values!r:.60}", field=name) from None
+        if not np.all(np.isfinite(column)):
+            raise InputError(f"expected finite numbers, not {column[~np.isfinite(column)][0]!r}", field=name)
+        columns.append(column)
+    radii, cants, speeds = columns
     if not radii.shape == cants.shape == speeds.shape or radii.ndim != 1:
         raise InputError("radii, superelevations and speeds must be 1-D arrays of equal length", field="radius")
+    if radii.size and radii.min() < MIN_CURVE_RADIUS_M:
+        raise InputError(f"a curve radius of {radii.min():g} m is below the curving model's smallest, "
+                         f"{MIN_CURVE_RADIUS_M:g} m (50 ft)", field="radius_m")
+    if speeds.size and not (speeds.min() >= 0.0 and speeds.max() <= MAX_CURVING_SPEED_M_PER_S):
+        raise InputError(f"speeds must lie in [0, {MAX_CURVING_SPEED_M_PER_S:g}] m/s", field="speed_m_per_s")
     return radii, cants, speeds
 
 

@@ -324,6 +324,18 @@ def input_kinds() -> dict[str, type[BaseModel]]:
     return {kind: input_model(kind) for kind in INPUT_KINDS}
 
 
+def check_path_argument(arg: Any, name: str = "path") -> None:
+    """Refuse a path argument that is not a non-empty ``str`` or ``os.PathLike`` of text (``None``, a number,
+    bytes, a mapping): an :class:`InputError` with ``field`` ``name``, not a ``TypeError`` from pathlib."""
+    text = os.fspath(arg) if isinstance(arg, str | os.PathLike) else None
+    if not isinstance(text, str):
+        got = "None" if arg is None else f"{type(arg).__name__} {arg!r:.60}"
+        raise InputError(f"expected a file path (str or pathlib.Path) or a bundled file's name, not {got}",
+                         field=name)
+    if not text.strip():
+        raise InputError("expected a file path or a bundled file's name, not an empty string", field=name)
+
+
 def find_input(arg: str | Path, folder: str = "") -> Path:
     """The file an argument names: an existing path, else a bundled file by name.
 
@@ -338,8 +350,9 @@ def find_input(arg: str | Path, folder: str = "") -> Path:
     Raises
     ------
     InputError
-        No such file and no bundled file of that name.
+        ``arg`` is not a str or path (``field="path"``), or no such file and no bundled file of that name.
     """
+    check_path_argument(arg)
     path = Path(arg)
     if path.exists() or path.is_symlink() or path.is_absolute():
         return path
@@ -395,7 +408,15 @@ def load(path: str | Path, model: type[BaseModel] | None = None) -> BaseModel:
         The validated object, SI floats inside (an uncertain quantity, ``{value: ..., uncertainty: ...}``,
         holds its nominal value; :mod:`ipeep.model.uncertain` keeps the uncertainty). Relative file
         references inside a study are resolved by :func:`ipeep.io.study.load_study`.
+
+    Raises
+    ------
+    InputError
+        ``path`` is not a path or a name (``field="path"``), ``model`` is not a schema (``field="model"``), or the
+        file is missing or invalid (each problem naming the file).
     """
+    if model is not None and not (isinstance(model, type) and issubclass(model, BaseModel)):
+        raise InputError(f"expected a schema class such as ipeep.model.Trainset, not {model!r:.60}", field="model")
     path = find_input(path, bundled_folder(model))
     return load_from_bytes(read_input_bytes(path), path, model)
 

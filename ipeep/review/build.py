@@ -862,7 +862,17 @@ def build_document(review: Review, units: str = "us", uncertainty: Any = None,
         and the report is written; without one they are drawn here, before the tables.
     started : FigureStarter, optional
         Figures whose drawing began during the review (each train's own, as its models finished).
+
+    Raises
+    ------
+    InputError
+        ``review`` is not a review or ``units`` is neither ``"us"`` nor ``"si"``.
     """
+    from ipeep import arguments
+
+    arguments.instance(review, "review", Review, "a Review", "make one with ipeep.review_study(loaded)")
+    if units not in ("us", "si"):
+        raise InputError(f"unknown units {units!r}; expected 'us' or 'si'", field="units")
     loaded = review.loaded
     jobs = figure_jobs(review, units)
     drawn = [(job.section, Figure(job.name, job.caption, _draw(job, figures, started), job.chart)) for job in jobs]

@@ -431,8 +431,14 @@ def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
     Raises
     ------
     InputError
-        A named candidate is not in the study, or a model refuses the data (the message names the train).
+        ``loaded`` is not a loaded study, a named candidate is not in the study, or a model refuses the data (the
+        message names the train).
     """
+    from ipeep import arguments
+
+    arguments.instance(loaded, "loaded", LoadedStudy, "a loaded study", "load it with ipeep.load_study(path)")
+    if candidates is not None and (isinstance(candidates, str) or not all(isinstance(c, str) for c in candidates)):
+        arguments.instance(candidates, "candidates", (), "a list of candidate names")
     chosen = list(loaded.candidates)
     if candidates:
         names = {t.name for t in loaded.candidates}
