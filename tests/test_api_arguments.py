@@ -122,3 +122,22 @@ def test_curve_speeds_names_a_bad_g_max():
     res = CliRunner().invoke(app, ["curve-speeds", "metroliner", "nec-washington-new-york", "--g-max", "nan"])
     assert res.exit_code == 2, res.output
     assert "--g-max" in res.output
+
+
+def test_check_names_the_files_of_a_problem_the_criteria_find(monkeypatch):
+    import ipeep.criteria
+
+    def refuse(trainset, corridor):
+        raise InputError("the platform gap cannot be worked out", field="stations.0.platform_height")
+
+    monkeypatch.setattr(ipeep.criteria, "check_compatibility", refuse)
+    res = CliRunner().invoke(app, ["check", str(TRAIN), str(ROUTE)])
+    assert res.exit_code == 2, res.output
+    assert f"{ROUTE}: stations.0.platform_height" in _flat(res.output)
+
+    def refuse_train(trainset, corridor):
+        raise InputError("no braking data", field="braking.service_deceleration")
+
+    monkeypatch.setattr(ipeep.criteria, "check_compatibility", refuse_train)
+    res = CliRunner().invoke(app, ["check", str(TRAIN), str(ROUTE)])
+    assert f"{TRAIN}: braking.service_deceleration" in _flat(res.output)

@@ -11,7 +11,7 @@ import typer
 from rich.table import Table
 
 from ipeep.cliutil import JsonOption, UnitsOption, command, console, load_vehicle_or_trainset, output_option
-from ipeep.errors import InputError, Problem
+from ipeep.errors import InputError, OutputError, Problem
 from ipeep.units import INCH_M, display, parse_quantity
 
 
@@ -116,6 +116,8 @@ def curving(
     try:
         out = _assess_all(vehicles, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor,
                           units, trailing, sweep, plot)
+    except OutputError:  # an output's problem (a path, a non-finite result): in no input file
+        raise
     except InputError as exc:
         by_field = dict.fromkeys(("curves", "effective_gauge", "rail_lateral_stiffness"), route_file) if route_file \
             else {}
@@ -267,8 +269,10 @@ def _sweep(vehicle, e, rail, ties, wind, buff_n, corridor, load_factor, plot) ->
                             ties=ties, wind=wind, buff_force_n=buff_n, corridor=corridor, load_factor=load_factor)
         plot_l_over_v(curves, Path(plot) / f"{slug}_l_over_v.png", title=f"{vehicle.name}: L/V against unbalance")
         console.print(f"plots written to {plot}")
-    worst = float(np.nanmin(smap.margin))
-    console.print(f"safety map: {smap.radii_m.size} x {smap.axis_values.size} points, smallest margin {worst:+.2f}, "
+    margins = smap.margin[np.isfinite(smap.margin)]
+    worst = f"{float(margins.min()):+.2f}" if margins.size else "-"
+    console.print(f"safety map: {smap.radii_m.size} x {smap.axis_values.size} points, smallest margin {worst} "
+                  f"where the vehicle stays on the rails, {int(smap.overturned.sum())} overturned, "
                   f"{smap.unsolved} unsolved", highlight=False)
     return smap.to_dict()
 

@@ -46,18 +46,32 @@ class SafetyMap:
 
     @property
     def margin(self) -> np.ndarray:
-        """Margin ``1 - utilisation`` of the governing criterion."""
+        """Margin ``1 - utilisation`` of the governing criterion (``-inf`` where the vehicle overturns)."""
         return 1.0 - np.nanmax(self.utilisation, axis=0)
 
+    @property
+    def overturned(self) -> np.ndarray:
+        """Where a wheel is unloaded (vertical load <= 0): the vehicle overturns and its L/V has no finite value."""
+        return np.isinf(self.utilisation).any(axis=0)
+
     def to_dict(self) -> dict:
+        """The map as JSON data: SI arrays, ``null`` where a value is not finite (unsolved, or overturned: L/V
+        without bound), with the count of each."""
         return {
             "radii_m": self.radii_m, "superelevation_m": self.superelevation_m, "axis": self.axis,
             f"{self.axis}_axis_{'m' if self.axis == 'unbalance' else 'm_per_s'}": self.axis_values,
-            "unbalance_m": self.unbalance_m, "speed_m_per_s": self.speed_m_per_s,
-            "criteria": list(CRITERIA), "utilisation": self.utilisation, "value": self.value, "limit": self.limit,
+            "unbalance_m": _data(self.unbalance_m), "speed_m_per_s": _data(self.speed_m_per_s),
+            "criteria": list(CRITERIA), "utilisation": _data(self.utilisation), "value": _data(self.value),
+            "limit": _data(self.limit),
             "governing": [[CRITERIA[g] if g >= 0 else None for g in row] for row in self.governing],
-            "margin": self.margin, "unsolved": self.unsolved,
+            "margin": _data(self.margin), "unsolved": self.unsolved, "overturned": int(self.overturned.sum()),
         }
+
+
+def _data(values: np.ndarray) -> list:
+    """An array as nested lists, ``None`` for each value that is not finite."""
+    array = np.asarray(values, dtype=float)
+    return np.where(np.isfinite(array), array, None).tolist()
 
 
 def safety_map(vehicle: Vehicle, radii_m: np.ndarray, unbalances_m: np.ndarray | None = None, *,

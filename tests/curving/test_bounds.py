@@ -104,3 +104,16 @@ def test_a_route_curve_the_model_refuses_names_the_route_file_and_curve(tmp_path
     res = CliRunner().invoke(app, ["curving", METROLINER, "--route", str(route), "--speed", "30 mph"])
     assert res.exit_code == 2, res.output
     assert f"{route}: curves.0" in _flat(res.output)
+
+
+def test_a_safety_map_with_overturning_points_is_written_without_infinity(tmp_path):
+    out = tmp_path / "map.json"
+    res = CliRunner().invoke(app, ["curving", METROLINER, "--curve", "2 deg", "--speed", "30 mph", "--buff",
+                                   "1e6 lbf", "--sweep", "--json", str(out)])
+    assert res.exit_code == 0, res.output
+    assert "overturned" in res.output
+    import json
+
+    smap = json.loads(out.read_text())["vehicles"][0]["safety_map"]
+    assert smap["overturned"] > 0
+    assert None in [m for row in smap["margin"] for m in row]
