@@ -42,10 +42,11 @@ def run(
     civil_only: Annotated[bool, typer.Option("--civil-only", help="ignore the appendix-B curve speeds")] = False,
     load_factor: Annotated[float | None, typer.Option("--load-factor", help="passenger load factor (0-1.5)")] = None,
     mode: Annotated[Mode, typer.Option("--mode", help="min-time or time-allowance")] = Mode.min_time,
-    target_time: Annotated[str | None, typer.Option("--target-time", help="run time to meet, e.g. '2.9 h'")] = None,
+    target_time: Annotated[str | None, typer.Option("--target-time", help="with --mode time-allowance: run time to "
+                                                                     "meet, e.g. '2.9 h'")] = None,
     coast_ratio: Annotated[float, typer.Option("--coast-ratio", help="min-time: coast ahead of braking once the "
-                                                                     "braking curve reaches this fraction of the "
-                                                                     "limit (0: never)")] = 0.0,
+                                                                     "braking curve reaches this fraction (0-1) "
+                                                                     "of the limit (0: never)")] = 0.0,
 ) -> None:
     """Run a trainset over a corridor (appendix A) and print the figure A-3 summary."""
     from ipeep import arguments

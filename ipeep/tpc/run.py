@@ -26,6 +26,7 @@ References
 from __future__ import annotations
 
 import math
+import numbers
 import threading
 from collections import OrderedDict
 from collections.abc import Mapping, Sequence
@@ -270,17 +271,18 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
         the civil limits only (``ipeep run --civil-only``); to add a limit to the curve speeds pass
         ``[*curve_restrictions(trainset, corridor), limit]``.
     load_factor : float, optional
-        Passenger load factor [-]; default the trainset's.
+        Passenger load factor [-] in [0, 1.5]; default the trainset's.
     step_s : float
-        Nominal time step [s]: node spacing is ``step_s`` times the local speed limit.
+        Nominal time step [s] in [0.01, 60]: node spacing is ``step_s`` times the local speed limit.
     mode : {"min_time", "time_allowance"}
         Minimum-time running, or meeting ``target_run_time_s`` with coasting and then a lower cruising speed.
     target_run_time_s : float, optional
         Run time to meet in ``time_allowance`` mode [s] (dwell included).
     **control : float
-        Control philosophy overrides: ``cruise_speed_m_per_s``, ``coast_ratio`` (0 none; coasting ahead of
-        braking once the braking curve reaches this fraction of the limit), ``max_acceleration_m_per_s2``,
-        ``service_deceleration_m_per_s2``.
+        Control philosophy overrides (:data:`CONTROL_BOUNDS`): ``cruise_speed_m_per_s`` (positive),
+        ``coast_ratio`` in [0, 1] (0 none; coasting ahead of braking once the braking curve reaches this fraction
+        of the limit), ``max_acceleration_m_per_s2`` and ``service_deceleration_m_per_s2`` (positive: a train
+        that cannot accelerate or brake cannot run).
 
     Returns
     -------
@@ -289,7 +291,9 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
     Raises
     ------
     InputError
-        Infeasible or inconsistent cases, naming the place: an electric train off the wire, a train that
+        An argument of the wrong type, not finite or out of its bounds (``field`` names the parameter: a
+        ``Corridor`` passed as the train, a string for ``step_s``, a NaN coast ratio, a zero deceleration), or
+        infeasible or inconsistent cases, naming the place: an electric train off the wire, a train that
         cannot start or stalls, a zero-speed zone, brakes that cannot hold a limit, a target run time
         below the minimum.
     ConvergenceError
@@ -350,6 +354,7 @@ def _arguments(trainset: Any, corridor: Any, restrictions: Any, load_factor: Any
             arguments.instance(restrictions, "restrictions", (), "a list of SpeedRestriction or None")
         for i, r in enumerate(restrictions):
             arguments.instance(r, f"restrictions.{i}", SpeedRestriction, "a SpeedRestriction")
+        _check_restriction_values(restrictions)
     load_factor = arguments.number(load_factor, "load_factor", low=0.0, high=1.5, none=True)
     step_s = arguments.number(step_s, "step_s", low=0.01, high=60.0, unit="s")
     if mode not in ("min_time", "time_allowance"):
@@ -366,6 +371,24 @@ def _arguments(trainset: Any, corridor: Any, restrictions: Any, load_factor: Any
         low, high, unit = CONTROL_BOUNDS[key]
         checked[key] = arguments.number(value, key, low=low, high=high, low_open=key != "coast_ratio", unit=unit)
     return restrictions, load_factor, step_s, target_run_time_s, checked
+
+
+def _check_restriction_values(restrictions: Sequence[SpeedRestriction]) -> None:
+    """Refuse a restriction whose extent or speed is not a finite real number, or whose speed is negative, naming
+    it (``restrictions.i``); the numbers of all of them checked at once (a run may have hundreds)."""
+    if not restrictions:
+        return
+    rows = [(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions]
+    for i, row in enumerate(rows):
+        if not all(type(x) is float or (isinstance(x, numbers.Real) and not isinstance(x, bool)) for x in row):
+            raise InputError(f"restriction {restrictions[i].reason!r}: start_m, end_m and speed_m_per_s must be "
+                             f"real numbers, not {row!r}", field=f"restrictions.{i}")
+    values = np.array(rows, dtype=float)
+    bad = ~np.isfinite(values).all(axis=1) | (values[:, 2] < 0.0)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(f"speed restriction {restrictions[i].reason!r} has a non-finite start, end or speed, or a "
+                         f"negative speed: {rows[i]!r}", field=f"restrictions.{i}")
 
 
 def _setup(trainset: Trainset, corridor: Corridor, restrictions: Sequence[SpeedRestriction] | None,

@@ -139,3 +139,14 @@ def test_run_names_the_train_file_of_a_problem_with_the_train(tmp_path):
     res = CliRunner().invoke(_app(), ["run", str(train), ROUTE])
     assert res.exit_code == 2, res.output
     assert f"{train}: braking.electric_brake" in " ".join(res.output.split())
+
+
+@pytest.mark.parametrize("limit", [SpeedRestriction(1000.0, 2000.0, math.nan, "x"),
+                                   SpeedRestriction(math.inf, 2000.0, 10.0, "x"),
+                                   SpeedRestriction(1000.0, 2000.0, -1.0, "x"),
+                                   SpeedRestriction(1000.0, 2000.0, "10", "x")])
+def test_a_restriction_with_bad_numbers_is_named(pair, limit):
+    ok = SpeedRestriction(100.0, 200.0, 20.0, "fine")
+    with pytest.raises(InputError) as err:
+        simulate(*pair, restrictions=[ok, limit])
+    assert [p.field for p in err.value.problems] == ["restrictions.1"]
