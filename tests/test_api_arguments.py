@@ -141,3 +141,10 @@ def test_check_names_the_files_of_a_problem_the_criteria_find(monkeypatch):
     monkeypatch.setattr(ipeep.criteria, "check_compatibility", refuse_train)
     res = CliRunner().invoke(app, ["check", str(TRAIN), str(ROUTE)])
     assert f"{TRAIN}: braking.service_deceleration" in _flat(res.output)
+
+
+@pytest.mark.parametrize(("args", "option"), [(["--step", "nan"], "--step"), (["--load-factor", "2"], "--load-factor")])
+def test_compare_names_a_bad_option(args, option):
+    res = CliRunner().invoke(app, ["compare", str(TRAIN), str(ROUTE), *args])
+    assert res.exit_code == 2, res.output
+    assert option in res.output
