@@ -8,8 +8,8 @@ from typing import Literal
 import numpy as np
 
 from ipeep.curves.unbalance import unbalance_speed
-from ipeep.curving.safety import CRITERIA, _params, criteria_arrays
-from ipeep.curving.truck import WIND_PRESSURE_PA, truck_model
+from ipeep.curving.safety import CRITERIA, _params, check_coupler_force, criteria_arrays
+from ipeep.curving.truck import MIN_CURVE_RADIUS_M, WIND_PRESSURE_PA, truck_model
 from ipeep.errors import InputError
 from ipeep.model.corridor import Corridor
 from ipeep.model.vehicle import Vehicle
@@ -46,18 +46,32 @@ class SafetyMap:
 
     @property
     def margin(self) -> np.ndarray:
-        """Margin ``1 - utilisation`` of the governing criterion."""
+        """Margin ``1 - utilisation`` of the governing criterion (``-inf`` where the vehicle overturns)."""
         return 1.0 - np.nanmax(self.utilisation, axis=0)
 
+    @property
+    def overturned(self) -> np.ndarray:
+        """Where a wheel is unloaded (vertical load <= 0): the vehicle overturns and its L/V has no finite value."""
+        return np.isinf(self.utilisation).any(axis=0)
+
     def to_dict(self) -> dict:
+        """The map as JSON data: SI arrays, ``null`` where a value is not finite (unsolved, or overturned: L/V
+        without bound), with the count of each."""
         return {
             "radii_m": self.radii_m, "superelevation_m": self.superelevation_m, "axis": self.axis,
             f"{self.axis}_axis_{'m' if self.axis == 'unbalance' else 'm_per_s'}": self.axis_values,
-            "unbalance_m": self.unbalance_m, "speed_m_per_s": self.speed_m_per_s,
-            "criteria": list(CRITERIA), "utilisation": self.utilisation, "value": self.value, "limit": self.limit,
+            "unbalance_m": _data(self.unbalance_m), "speed_m_per_s": _data(self.speed_m_per_s),
+            "criteria": list(CRITERIA), "utilisation": _data(self.utilisation), "value": _data(self.value),
+            "limit": _data(self.limit),
             "governing": [[CRITERIA[g] if g >= 0 else None for g in row] for row in self.governing],
-            "margin": self.margin, "unsolved": self.unsolved,
+            "margin": _data(self.margin), "unsolved": self.unsolved, "overturned": int(self.overturned.sum()),
         }
+
+
+def _data(values: np.ndarray) -> list:
+    """An array as nested lists, ``None`` for each value that is not finite."""
+    array = np.asarray(values, dtype=float)
+    return np.where(np.isfinite(array), array, None).tolist()
 
 
 def safety_map(vehicle: Vehicle, radii_m: np.ndarray, unbalances_m: np.ndarray | None = None, *,
@@ -114,8 +128,9 @@ def safety_map(vehicle: Vehicle, radii_m: np.ndarray, unbalances_m: np.ndarray |
     if (unbalances_m is None) == (speeds_m_per_s is None):
         raise InputError("give exactly one of unbalances or speeds", field="unbalances")
     radii = np.atleast_1d(np.asarray(radii_m, dtype=float))
-    if radii.size == 0 or np.any(~np.isfinite(radii)) or np.any(radii <= 0):
-        raise InputError("radii must be positive", field="radii")
+    if radii.size == 0 or np.any(~np.isfinite(radii)) or np.any(radii < MIN_CURVE_RADIUS_M):
+        raise InputError(f"radii must be finite and at least {MIN_CURVE_RADIUS_M:g} m (50 ft)", field="radii")
+    buff_force_n = check_coupler_force(buff_force_n)
     params = _params(vehicle, corridor, load_factor)
     gauge = params.gauge
     axis = "unbalance" if unbalances_m is not None else "speed"
