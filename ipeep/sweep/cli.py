@@ -21,8 +21,8 @@ def sweep(
     plan: Annotated[Path, typer.Argument(help="sweep plan file (kind: sweep) or bundled plan name")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="results table, .csv or .parquet",
                                                 callback=output_path("--output", JOURNAL_SUFFIX))] = None,
-    workers: Annotated[int | None, typer.Option("--workers", help="processes of the local pool (default: cores)")]
-    = None,
+    workers: Annotated[int | None, typer.Option("--workers", help="processes of the local pool (default: cores; at "
+                                                "most 4 per core)")] = None,
     in_process: Annotated[bool, typer.Option("--in-process", help="run every case in this process")] = False,
     scheduler: Annotated[str | None, typer.Option("--scheduler", help="Dask scheduler address, tcp://host:8786")]
     = None,
