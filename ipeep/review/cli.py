@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, input_path, interactive
+from ipeep.cliutil import JsonOption, Units, UnitsOption, command, console, input_path, interactive, output_path
 
 
 def register(app: typer.Typer) -> None:
@@ -19,8 +19,8 @@ def register(app: typer.Typer) -> None:
 def review(
     study: Annotated[str | None, typer.Argument(help="study file or bundled study name; default: the bundled NEC "
                                                     "study")] = None,
-    out: Annotated[Path | None, typer.Option("-o", "--out", help="report folder (default ./ipeep-review-<study>)")]
-    = None,
+    out: Annotated[Path | None, typer.Option("-o", "--out", help="report folder (default ./ipeep-review-<study>)",
+                                             callback=output_path("--out"))] = None,
     candidate: Annotated[list[str] | None, typer.Option("--candidate", help="review only this candidate "
                                                         "(repeatable)")] = None,
     force: Annotated[bool, typer.Option("--force", help="write the report into a folder that holds other files, "
