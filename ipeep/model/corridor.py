@@ -16,6 +16,7 @@ from ipeep.model.criteria import Generation, NoiseLimit
 from ipeep.units import (
     CHORD_FT,
     FOOT_M,
+    INCH_M,
     Angle,
     Damping,
     Distance,
@@ -245,6 +246,11 @@ class Corridor(Spec):
                 if item.end > end + 1e-6:
                     raise InputError(f"{group} entry from {item.start:g} m to {item.end:g} m runs past the "
                                      f"route end at {end:g} m", field=f"{group}.{i}.end")
+        for i, curve in enumerate(self.curves):
+            if curve.superelevation >= self.effective_gauge:
+                raise InputError(f"superelevation {curve.superelevation / INCH_M:.2f} in is not less than the "
+                                 f"corridor's effective_gauge {self.effective_gauge / INCH_M:.2f} in",
+                                 field=f"curves.{i}.superelevation")
         low, high = self.min_temperature, self.max_temperature
         if low is not None and high is not None and low > high:
             raise InputError(f"min_temperature ({low - 273.15:g} degC) lies above max_temperature "

@@ -24,6 +24,8 @@ CASES = {
     "degree 180": (lambda d: _curve(d, degree="180 deg"), "curves.0.degree", "below 180 deg"),
     "degree 200": (lambda d: _curve(d, degree="200 deg"), "curves.0.degree", "below 180 deg"),
     "radius 1 m": (lambda d: _curve(d, radius="1 m"), "curves.0.radius", "must exceed 15.24 m"),
+    "superelevation not below the effective gauge": (lambda d: d | {"effective_gauge": "3 in"},
+                                                     "curves.0.superelevation", "not less than the corridor's"),
     "min above max temperature": (lambda d: d | {"min_temperature": "200 degF", "max_temperature": "100 degF"},
                                   "min_temperature", "lies above max_temperature"),
 }
