@@ -317,7 +317,8 @@ def import_train(path: str | Path) -> Imported:
         if value <= 0:
             raise InputError(f"must be positive, got {value:g} (SI)", field=f"{key}.value", file=file)
     for key, value in (("max reg braking power", regen_power), ("max reg braking force", regen_force),
-                       ("max pn braking force", pneumatic)):
+                       ("max pn braking force", pneumatic), ("rolling resistance r0", r0),
+                       ("rolling resistance r1", r1), ("rolling resistance r2", r2)):
         if value < 0:
             raise InputError(f"must not be negative, got {value:g} (SI)", field=f"{key}.value", file=file)
     if not 0 <= rho < 1:

@@ -158,6 +158,8 @@ def test_railtoolkit_point_of_interest_on_a_path_not_starting_at_zero(tmp_path):
     ("max deceleration", 0, "max deceleration.value: ", "must be positive"),
     ("max deceleration", -0.5, "max deceleration.value: ", "must be positive"),
     ("num coaches", 10**9, "num coaches.value: ", "at most 500"),
+    ("rolling resistance r0", -1000, "rolling resistance r0.value: ", "must not be negative"),
+    ("rolling resistance r2", -0.001, "rolling resistance r2.value: ", "must not be negative"),
 ])
 def test_ttobench_train_values_are_named_by_their_own_field(tmp_path, key, value, field, words):
     data = json.loads((TTOBENCH / "trains" / "00_Loco_Dyn.json").read_text())
