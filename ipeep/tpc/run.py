@@ -375,20 +375,17 @@ def _arguments(trainset: Any, corridor: Any, restrictions: Any, load_factor: Any
 
 def _check_restriction_values(restrictions: Sequence[SpeedRestriction]) -> None:
     """Refuse a restriction whose extent or speed is not a finite real number, or whose speed is negative, naming
-    it (``restrictions.i``); the numbers of all of them checked at once (a run may have hundreds)."""
-    if not restrictions:
-        return
-    rows = [(r.start_m, r.end_m, r.speed_m_per_s) for r in restrictions]
-    for i, row in enumerate(rows):
-        if not all(type(x) is float or (isinstance(x, numbers.Real) and not isinstance(x, bool)) for x in row):
-            raise InputError(f"restriction {restrictions[i].reason!r}: start_m, end_m and speed_m_per_s must be "
-                             f"real numbers, not {row!r}", field=f"restrictions.{i}")
-    values = np.array(rows, dtype=float)
-    bad = ~np.isfinite(values).all(axis=1) | (values[:, 2] < 0.0)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise InputError(f"speed restriction {restrictions[i].reason!r} has a non-finite start, end or speed, or a "
-                         f"negative speed: {rows[i]!r}", field=f"restrictions.{i}")
+    it (``restrictions.i``)."""
+    isfinite = math.isfinite
+    for i, r in enumerate(restrictions):
+        row = (r.start_m, r.end_m, r.speed_m_per_s)
+        for x in row:
+            if type(x) is not float and (isinstance(x, bool) or not isinstance(x, numbers.Real)):
+                raise InputError(f"restriction {r.reason!r}: start_m, end_m and speed_m_per_s must be real numbers, "
+                                 f"not {row!r}", field=f"restrictions.{i}")
+        if not (isfinite(row[0]) and isfinite(row[1]) and isfinite(row[2]) and row[2] >= 0.0):
+            raise InputError(f"speed restriction {r.reason!r} has a non-finite start, end or speed, or a negative "
+                             f"speed: {row!r}", field=f"restrictions.{i}")
 
 
 def _setup(trainset: Trainset, corridor: Corridor, restrictions: Sequence[SpeedRestriction] | None,
