@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ipeep.cliutil import JsonOption, UnitsOption, command, console
+from ipeep.cliutil import JsonOption, UnitsOption, command, console, output_path
 from ipeep.errors import InputError
 from ipeep.io.importing import Imported
 from ipeep.io.output import claim_output_file, write_json_atomic, write_text_atomic
@@ -43,8 +43,8 @@ def import_one(fmt: Format, path: Path, *, start: str | None = None, end: str | 
 def import_command(
     fmt: Annotated[Format, typer.Argument(metavar="FORMAT", help="ttobench, railtoolkit or osm")],
     files: Annotated[list[Path], typer.Argument(metavar="FILE...", help="source files")],
-    output: Annotated[Path, typer.Option("-o", "--output",
-                                         help="OUT.yaml for one file; a folder for several")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="OUT.yaml for one file; a folder for several",
+                                         callback=output_path("--output"))],
     start: Annotated[str | None, typer.Option("--from", help="OSM: route start (station name, 'lat,lon', "
                                                              "'node:ID')")] = None,
     end: Annotated[str | None, typer.Option("--to", help="OSM: route end")] = None,

@@ -262,7 +262,9 @@ def test_two_outputs_at_one_path_are_refused_before_any_model_runs(tmp_path, tra
              (".journal.jsonl beside --output", "--json")),
             (["sweep", plan, "-o", str(tmp_path / "s.csv"), "--summary", str(tmp_path / "s.csv")],
              ("--output", "--summary")),
-            (["review", "nec", "-o", str(same), "--json", str(same)], ("--out", "--json"))):
+            (["review", "nec", "-o", str(same), "--json", str(same)], ("--out", "--json")),
+            (["import", "ttobench", str(tmp_path / "t.json"), "-o", str(same), "--json", str(same)],
+             ("--output", "--json"))):
         result = runner.invoke(app, args)
         said = " ".join(result.output.split())
         assert result.exit_code == 2 and "name the same file" in said and all(f in said for f in flags), said
