@@ -26,8 +26,12 @@ CASES = {
     "radius 1 m": (lambda d: _curve(d, radius="1 m"), "curves.0.radius", "must exceed 15.24 m"),
     "superelevation not below the effective gauge": (lambda d: d | {"effective_gauge": "3 in"},
                                                      "curves.0.superelevation", "not less than the corridor's"),
-    "min above max temperature": (lambda d: d | {"min_temperature": "200 degF", "max_temperature": "100 degF"},
+    "min above max temperature": (lambda d: d | {"min_temperature": "90 degF", "max_temperature": "80 degF"},
                                   "min_temperature", "lies above max_temperature"),
+    "max 5000 degF": (lambda d: d | {"max_temperature": "5000 degF"}, "max_temperature",
+                      "2760 degC is not an ambient temperature"),
+    "min -200 degF": (lambda d: d | {"min_temperature": "-200 degF"}, "min_temperature",
+                      "-128.889 degC is not an ambient temperature"),
 }
 
 
