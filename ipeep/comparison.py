@@ -33,7 +33,7 @@ from ipeep.cliutil import (
 from ipeep.errors import InputError, Problem
 from ipeep.model.corridor import Corridor
 from ipeep.model.trainset import Trainset
-from ipeep.tpc.run import DEFAULT_STEP_S, Run, simulate
+from ipeep.tpc.run import DEFAULT_STEP_S, Run, check_step_and_load_factor, simulate
 from ipeep.units import MILE_M, US_GALLON_M3, display
 
 if TYPE_CHECKING:
@@ -159,8 +159,7 @@ def compare(trainsets: Sequence[Trainset], corridor: Corridor, *, civil_only: bo
         arguments.instance(ts, f"trainsets.{i}", Trainset, "a Trainset", hint)
     arguments.instance(corridor, "corridor", Corridor, "a Corridor", hint)
     arguments.instance(civil_only, "civil_only", bool, "True or False")
-    step_s = arguments.number(step_s, "step_s", low=0.01, high=60.0, unit="s")
-    load_factor = arguments.number(load_factor, "load_factor", low=0.0, high=1.5, none=True)
+    step_s, load_factor = check_step_and_load_factor(step_s, load_factor)
     civil = {"restrictions": []} if civil_only else {}  # by default simulate applies the curve speeds itself
     runs = []
     for i, ts in enumerate(trainsets):
@@ -209,8 +208,7 @@ def cli(
         raise InputError("give one or more trainsets and then the corridor: ipeep compare TRAIN... ROUTE")
     from ipeep import arguments
 
-    step = arguments.number(step, "--step", low=0.01, high=60.0, unit="s")
-    load_factor = arguments.number(load_factor, "--load-factor", low=0.0, high=1.5, none=True)
+    step, load_factor = check_step_and_load_factor(step, load_factor, ("--step", "--load-factor"))
     corridor = load_as(files[-1], Corridor)
     trainsets = [load_as(f, Trainset) for f in files[:-1]]
     step_kw = parse_step(every) if every else {}

@@ -53,10 +53,11 @@ def run(
     from ipeep.errors import InputError
     from ipeep.io.output import write_json_atomic
     from ipeep.tpc import simulate
+    from ipeep.tpc.run import CONTROL_BOUNDS, check_step_and_load_factor
 
-    step = arguments.number(step, "--step", low=0.01, high=60.0, unit="s")
-    load_factor = arguments.number(load_factor, "--load-factor", low=0.0, high=1.5, none=True)
-    coast_ratio = arguments.number(coast_ratio, "--coast-ratio", low=0.0, high=1.0)
+    step, load_factor = check_step_and_load_factor(step, load_factor, ("--step", "--load-factor"))
+    low, high, _ = CONTROL_BOUNDS["coast_ratio"]
+    coast_ratio = arguments.number(coast_ratio, "--coast-ratio", low=low, high=high)
     target = None
     if mode is Mode.time_allowance:
         if target_time is None:

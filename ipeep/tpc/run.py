@@ -329,6 +329,21 @@ def simulate(trainset: Trainset, corridor: Corridor, *, restrictions: Sequence[S
             refine.append((exc.position_m - half, exc.position_m + half, REFINE_FACTOR))
 
 
+STEP_RANGE_S = (0.01, 60.0)
+"""Nominal time steps [s] a run takes."""
+LOAD_FACTOR_RANGE = (0.0, 1.5)
+"""Passenger load factors [-] a run takes (1.5: a crush load of half again the seats)."""
+
+
+def check_step_and_load_factor(step_s: Any, load_factor: Any, names: tuple[str, str] = ("step_s", "load_factor")
+                               ) -> tuple[float, float | None]:
+    """A run's step [s] and load factor [-] (None: the trainset's) checked against :data:`STEP_RANGE_S` and
+    :data:`LOAD_FACTOR_RANGE` (:mod:`ipeep.arguments`); ``names`` are the parameters' (or options') names for the
+    message, so that :func:`simulate`, :func:`ipeep.comparison.compare` and their commands share one rule."""
+    return (arguments.number(step_s, names[0], low=STEP_RANGE_S[0], high=STEP_RANGE_S[1], unit="s"),
+            arguments.number(load_factor, names[1], low=LOAD_FACTOR_RANGE[0], high=LOAD_FACTOR_RANGE[1], none=True))
+
+
 CONTROL_BOUNDS = {
     "cruise_speed_m_per_s": (0.0, 200.0, "m/s"),
     "coast_ratio": (0.0, 1.0, ""),
@@ -355,8 +370,7 @@ def _arguments(trainset: Any, corridor: Any, restrictions: Any, load_factor: Any
         for i, r in enumerate(restrictions):
             arguments.instance(r, f"restrictions.{i}", SpeedRestriction, "a SpeedRestriction")
         _check_restriction_values(restrictions)
-    load_factor = arguments.number(load_factor, "load_factor", low=0.0, high=1.5, none=True)
-    step_s = arguments.number(step_s, "step_s", low=0.01, high=60.0, unit="s")
+    step_s, load_factor = check_step_and_load_factor(step_s, load_factor)
     if mode not in ("min_time", "time_allowance"):
         raise InputError(f"unknown mode {mode!r}; expected min_time or time_allowance", field="mode")
     target_run_time_s = arguments.number(target_run_time_s, "target_run_time_s", low=0.0, high=3.2e9,
