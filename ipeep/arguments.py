@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Iterator
-from contextlib import contextmanager
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import AbstractContextManager, contextmanager
 from typing import Any
 
 from ipeep.errors import InputError, OutputError
@@ -109,10 +109,30 @@ def _text(bound: float) -> str:
 
 
 @contextmanager
-def reported_in(route: Any, train: Any = None) -> Iterator[None]:
+def attributed(files: Callable[[InputError], tuple[str, Mapping[str, str]]]) -> Iterator[None]:
+    """Within the block, an :class:`InputError` without a file (raised by a model while it runs) is attributed to
+    the files ``files(error)`` gives: a default and, by the first part of a problem's field, others
+    (:meth:`~ipeep.errors.InputError.in_files`); an output's problem stays as it is, in no input file.
+
+    Parameters
+    ----------
+    files : callable
+        The error -> (default file, {first part of a field: file}), worked out only when a problem is raised.
+    """
+    try:
+        yield
+    except OutputError:  # an output's problem (a path, a non-finite result): in no input file
+        raise
+    except InputError as exc:
+        default, by_field = files(exc)
+        raise exc.in_files(default, by_field) from None
+
+
+def reported_in(route: Any, train: Any = None) -> AbstractContextManager[None]:
     """Within the block, an :class:`InputError` without a file (raised by a model while it runs) is attributed to
     the route's file, or to the train's where its field is one of the trainset's own (``braking.*``,
-    ``propulsion.*``); the one place a CLI command that runs a train on a route says which files a problem is in.
+    ``propulsion.*``); the one place a CLI command that runs a train on a route says which files a problem is in
+    (:func:`attributed`).
 
     Parameters
     ----------
@@ -121,20 +141,20 @@ def reported_in(route: Any, train: Any = None) -> Iterator[None]:
     train : str or Path, or a list of them, optional
         The train's file; of several trains (``ipeep compare``), the one at the error's ``train_index``.
     """
-    try:
-        yield
-    except OutputError:  # an output's problem (a path, a non-finite result): in no input file
-        raise
-    except InputError as exc:
+
+    def files(exc: InputError) -> tuple[str, Mapping[str, str]]:
         from ipeep.io.loader import find_input
         from ipeep.model.corridor import Corridor
         from ipeep.model.trainset import Trainset
 
-        if isinstance(train, list | tuple):
-            index = getattr(exc, "train_index", 0 if len(train) == 1 else None)
-            train = train[index] if index is not None else None
+        one = train
+        if isinstance(one, list | tuple):
+            index = getattr(exc, "train_index", 0 if len(one) == 1 else None)
+            one = one[index] if index is not None else None
         by_field: dict[str, str] = {}
-        if train is not None:
-            train_file = str(find_input(train, "trainsets"))
+        if one is not None:
+            train_file = str(find_input(one, "trainsets"))
             by_field = dict.fromkeys(set(Trainset.model_fields) - set(Corridor.model_fields), train_file)
-        raise exc.in_files(str(find_input(route, "corridors")), by_field) from None
+        return str(find_input(route, "corridors")), by_field
+
+    return attributed(files)

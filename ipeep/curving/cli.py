@@ -11,7 +11,7 @@ import typer
 from rich.table import Table
 
 from ipeep.cliutil import JsonOption, UnitsOption, command, console, load_vehicle_or_trainset, output_option
-from ipeep.errors import InputError, OutputError, Problem
+from ipeep.errors import InputError, Problem
 from ipeep.units import INCH_M, display, parse_quantity
 
 
@@ -97,6 +97,7 @@ def curving(
     units: UnitsOption = "us",
 ) -> None:
     """Steady-state curving forces of a two-axle truck and the safety criteria of sec. 2.5 (appendix C)."""
+    from ipeep import arguments
     from ipeep.cliutil import input_path, load_as
     from ipeep.curving.safety import check_coupler_force
     from ipeep.io.output import write_json_atomic
@@ -112,16 +113,15 @@ def curving(
     ties = ties or (corridor.ties if corridor is not None else "compacted")
     load_factor = trainset.operation.load_factor if trainset is not None else 0.0
     # a problem the models find names its file: the route's for its curves, else the vehicle's (or train's)
-    route_file = str(input_path(route, "corridors")) if route is not None else ""
-    try:
+    def files(exc: InputError) -> tuple[str, dict[str, str]]:
+        route_file = str(input_path(route, "corridors")) if route is not None else None
+        by_field = dict.fromkeys(("curves", "effective_gauge", "rail_lateral_stiffness"), route_file) \
+            if route_file else {}
+        return str(input_path(vehicle_file, "trainsets")), by_field
+
+    with arguments.attributed(files):
         out = _assess_all(vehicles, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor,
                           units, trailing, sweep, plot)
-    except OutputError:  # an output's problem (a path, a non-finite result): in no input file
-        raise
-    except InputError as exc:
-        by_field = dict.fromkeys(("curves", "effective_gauge", "rail_lateral_stiffness"), route_file) if route_file \
-            else {}
-        raise exc.in_files(str(input_path(vehicle_file, "trainsets")), by_field) from None
     if json_path is not None:
         write_json_atomic(json_path, out)
 
