@@ -13,11 +13,10 @@ from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
-from ipeep.data import DATA_DIR
 from ipeep.errors import InputError
 from ipeep.model import Economics, Trainset
+from ipeep.model.study import available_indices, price_index_document
 
-PRICE_INDEX_DIR = DATA_DIR / "price_indices"
 HISTORICAL_MAINTENANCE_YEAR = 1978
 """Year of the report's historical maintenance figures (sec. 2.8: Metroliner $0.85 per car-mile, 'currently')."""
 
@@ -53,11 +52,6 @@ class PriceIndex:
         return self.values[to_year] / self.values[from_year]
 
 
-def available_indices() -> list[str]:
-    """Names of the bundled price indices."""
-    return sorted(p.stem for p in PRICE_INDEX_DIR.glob("*.yaml"))
-
-
 @cache
 def price_index(name: str) -> PriceIndex:
     """A bundled price index by name (``"us-cpi-u"``).
@@ -72,12 +66,10 @@ def price_index(name: str) -> PriceIndex:
     InputError
         No bundled index of that name (field ``economics.price_index``).
     """
-    import yaml
-
-    if name not in available_indices():
+    doc = price_index_document(name)
+    if doc is None:
         raise InputError(f"no bundled price index {name!r}; bundled: {', '.join(available_indices())}",
                          field="economics.price_index")
-    doc = yaml.safe_load((PRICE_INDEX_DIR / f"{name}.yaml").read_text(encoding="utf-8"))
     return PriceIndex(doc["name"], doc["title"], doc["source"], {int(y): float(v) for y, v in doc["values"].items()})
 
 

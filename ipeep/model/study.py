@@ -79,8 +79,8 @@ class Economics(Spec):
             return self
         years = index_years(self.price_index)
         if years is None:
-            bundled = ", ".join(p.stem for p in sorted(PRICE_INDEX_DIR.glob("*.yaml")))
-            raise InputError(f"no bundled price index {self.price_index!r}; bundled: {bundled}", field="price_index")
+            raise InputError(f"no bundled price index {self.price_index!r}; bundled: {', '.join(available_indices())}",
+                             field="price_index")
         for name in ("price_year", "reporting_year"):
             year = getattr(self, name)
             if year is not None and year not in years:
@@ -90,18 +90,30 @@ class Economics(Spec):
 
 
 PRICE_INDEX_DIR = DATA_DIR / "price_indices"
-"""The bundled price indices (one YAML file each; :mod:`ipeep.economics.prices` reads them)."""
+"""The bundled price indices, one YAML file each (read here for the schema's check of the years, and by
+:func:`ipeep.economics.prices.price_index`)."""
+
+
+def available_indices() -> list[str]:
+    """Names of the bundled price indices."""
+    return sorted(p.stem for p in PRICE_INDEX_DIR.glob("*.yaml"))
 
 
 @cache
-def index_years(name: str) -> frozenset[int] | None:
-    """The years a bundled price index covers, None when no index has that name."""
+def price_index_document(name: str) -> dict | None:
+    """The mapping of the bundled price index ``name`` (``name``, ``title``, ``source``, ``values`` by year), None
+    when no bundled index has that name."""
     import yaml
 
-    path = PRICE_INDEX_DIR / f"{name}.yaml"
-    if "/" in name or "\\" in name or name.startswith(".") or not path.is_file():
+    if name not in available_indices():
         return None
-    return frozenset(int(y) for y in yaml.safe_load(path.read_text(encoding="utf-8"))["values"])
+    return yaml.safe_load((PRICE_INDEX_DIR / f"{name}.yaml").read_text(encoding="utf-8"))
+
+
+def index_years(name: str) -> frozenset[int] | None:
+    """The years a bundled price index covers, None when no index has that name."""
+    doc = price_index_document(name)
+    return None if doc is None else frozenset(int(y) for y in doc["values"])
 
 
 class RatingConversion(Spec):
