@@ -15,7 +15,7 @@ from typing import Any
 
 from ipeep.errors import InputError
 from ipeep.model import Economics, Trainset
-from ipeep.model.study import available_indices, price_index_document
+from ipeep.model.study import check_index_year, price_index_document
 
 HISTORICAL_MAINTENANCE_YEAR = 1978
 """Year of the report's historical maintenance figures (sec. 2.8: Metroliner $0.85 per car-mile, 'currently')."""
@@ -46,9 +46,7 @@ class PriceIndex:
             A year the index does not cover.
         """
         for year in (from_year, to_year):
-            if year not in self.values:
-                raise InputError(f"the price index {self.name} covers {min(self.values)}-{max(self.values)}, not "
-                                 f"{year}", field=field)
+            check_index_year(self.name, self.values, year, field)
         return self.values[to_year] / self.values[from_year]
 
 
@@ -66,10 +64,7 @@ def price_index(name: str) -> PriceIndex:
     InputError
         No bundled index of that name (field ``economics.price_index``).
     """
-    doc = price_index_document(name)
-    if doc is None:
-        raise InputError(f"no bundled price index {name!r}; bundled: {', '.join(available_indices())}",
-                         field="economics.price_index")
+    doc = price_index_document(name, "economics.price_index")
     return PriceIndex(doc["name"], doc["title"], doc["source"], {int(y): float(v) for y, v in doc["values"].items()})
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from functools import cache
 from typing import Literal
 
@@ -77,15 +78,11 @@ class Economics(Spec):
     def _years(self) -> Economics:
         if self.price_index is None:
             return self
-        years = index_years(self.price_index)
-        if years is None:
-            raise InputError(f"no bundled price index {self.price_index!r}; bundled: {', '.join(available_indices())}",
-                             field="price_index")
+        years = index_years(self.price_index, "price_index")
         for name in ("price_year", "reporting_year"):
             year = getattr(self, name)
-            if year is not None and year not in years:
-                raise InputError(f"the price index {self.price_index} covers {min(years)}-{max(years)}, not {year}",
-                                 field=name)
+            if year is not None:
+                check_index_year(self.price_index, years, year, name)
         return self
 
 
@@ -99,10 +96,23 @@ def available_indices() -> list[str]:
     return sorted(p.stem for p in PRICE_INDEX_DIR.glob("*.yaml"))
 
 
+def price_index_document(name: str, field: str = "") -> dict:
+    """The mapping of the bundled price index ``name`` (``name``, ``title``, ``source``, ``values`` by year),
+    read once.
+
+    Raises
+    ------
+    InputError
+        No bundled index has that name; naming ``field`` and the bundled ones.
+    """
+    doc = _index_document(name)
+    if doc is None:
+        raise InputError(f"no bundled price index {name!r}; bundled: {', '.join(available_indices())}", field=field)
+    return doc
+
+
 @cache
-def price_index_document(name: str) -> dict | None:
-    """The mapping of the bundled price index ``name`` (``name``, ``title``, ``source``, ``values`` by year), None
-    when no bundled index has that name."""
+def _index_document(name: str) -> dict | None:
     import yaml
 
     if name not in available_indices():
@@ -110,10 +120,22 @@ def price_index_document(name: str) -> dict | None:
     return yaml.safe_load((PRICE_INDEX_DIR / f"{name}.yaml").read_text(encoding="utf-8"))
 
 
-def index_years(name: str) -> frozenset[int] | None:
-    """The years a bundled price index covers, None when no index has that name."""
-    doc = price_index_document(name)
-    return None if doc is None else frozenset(int(y) for y in doc["values"])
+def check_index_year(name: str, years: Collection[int], year: int, field: str = "") -> None:
+    """Refuse a ``year`` that the price index ``name``, covering ``years``, does not cover.
+
+    Raises
+    ------
+    InputError
+        Naming the index, the years it covers and ``field``.
+    """
+    if year not in years:
+        raise InputError(f"the price index {name} covers {min(years)}-{max(years)}, not {year}", field=field)
+
+
+def index_years(name: str, field: str = "") -> frozenset[int]:
+    """The years the bundled price index ``name`` covers (:func:`price_index_document`, which refuses an unknown
+    name)."""
+    return frozenset(int(y) for y in price_index_document(name, field)["values"])
 
 
 class RatingConversion(Spec):

@@ -30,8 +30,9 @@ import ipeep.model.uncertain  # noqa: F401
 import ipeep.sweep.cases  # noqa: F401
 import ipeep.tpc.run  # noqa: F401
 from ipeep.curves import curve_restrictions  # noqa: F401 - the lazy package loads its table module here
-from ipeep.economics.prices import available_indices, price_index
+from ipeep.economics.prices import price_index
 from ipeep.errors import InputError
+from ipeep.model.study import available_indices
 from ipeep.tpc.jit import preload as _load_kernels
 from ipeep.units import KINDS, parse_quantity, registry
 
