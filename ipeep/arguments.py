@@ -128,6 +128,15 @@ def attributed(files: Callable[[InputError], tuple[str, Mapping[str, str]]]) -> 
         raise exc.in_files(default, by_field) from None
 
 
+def trainset_fields() -> frozenset[str]:
+    """The top-level fields of a trainset file that a corridor file does not have (``braking``, ``propulsion``,
+    ``vehicle_types``...): a problem in one of them, found while a model runs, is in the train's file."""
+    from ipeep.model.corridor import Corridor
+    from ipeep.model.trainset import Trainset
+
+    return frozenset(Trainset.model_fields) - frozenset(Corridor.model_fields)
+
+
 def reported_in(route: Any, train: Any = None) -> AbstractContextManager[None]:
     """Within the block, an :class:`InputError` without a file (raised by a model while it runs) is attributed to
     the route's file, or to the train's where its field is one of the trainset's own (``braking.*``,
@@ -144,8 +153,6 @@ def reported_in(route: Any, train: Any = None) -> AbstractContextManager[None]:
 
     def files(exc: InputError) -> tuple[str, Mapping[str, str]]:
         from ipeep.io.loader import find_input
-        from ipeep.model.corridor import Corridor
-        from ipeep.model.trainset import Trainset
 
         one = train
         if isinstance(one, list | tuple):
@@ -153,8 +160,7 @@ def reported_in(route: Any, train: Any = None) -> AbstractContextManager[None]:
             one = one[index] if index is not None else None
         by_field: dict[str, str] = {}
         if one is not None:
-            train_file = str(find_input(one, "trainsets"))
-            by_field = dict.fromkeys(set(Trainset.model_fields) - set(Corridor.model_fields), train_file)
+            by_field = dict.fromkeys(trainset_fields(), str(find_input(one, "trainsets")))
         return str(find_input(route, "corridors")), by_field
 
     return attributed(files)

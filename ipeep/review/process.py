@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from ipeep.arguments import trainset_fields
 from ipeep.errors import InputError, Problem
 from ipeep.io.study import LoadedStudy
 from ipeep.model import RatingBasis, Trainset, Vehicle
@@ -495,12 +496,12 @@ def run_step(train: TrainReview, label: str, step: Step, ctx: ReviewContext) -> 
 
 
 def _file_of(ctx: ReviewContext, train: TrainReview, field: str) -> str:
-    """The file a step's problem is in, by its field: the study's (``economics...``), the train's
-    (``vehicle_types...``, ``propulsion...``), else none."""
+    """The file a step's problem is in, by its field: the study's (``economics...``), the train's (one of its own
+    fields, :func:`ipeep.arguments.trainset_fields`: ``vehicle_types...``, ``propulsion...``), else none."""
     loaded = ctx.loaded
     if field.startswith("economics"):
         return str(loaded.path)
-    if field.split(".")[0] in ("vehicle_types", "consist", "propulsion", "braking", "resistance", "operation"):
+    if field.split(".")[0] in trainset_fields():
         roles = [("baseline", loaded.baseline), *((f"candidates.{i}", t) for i, t in enumerate(loaded.candidates))]
         return next((str(loaded.files.get(k, "")) for k, t in roles if t is train.original), "")
     return ""

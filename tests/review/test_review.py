@@ -147,6 +147,22 @@ def test_broken_trainset_file_is_named_and_old_report_kept(tmp_path):
     assert (out / "report.html").read_bytes() == before
 
 
+def test_a_problem_found_while_reviewing_names_the_trains_file(tmp_path):
+    # the schema leaves ``attributes`` free; the environment criterion (sec. 2.1) refuses a noise level that is
+    # not a number while the review runs, and the problem is in the candidate's file, not the study's
+    src = bundled_files()["studies/la-san-diego.yaml"].parent.parent
+    shutil.copytree(src, tmp_path / "data")
+    study = tmp_path / "data" / "studies" / "la-san-diego.yaml"
+    candidate = tmp_path / "data" / yaml.safe_load(study.read_text())["candidates"][0].replace("../", "")
+    doc = yaml.safe_load(candidate.read_text())
+    doc.setdefault("attributes", {})["exterior_noise_dba_100ft"] = "loud"
+    candidate.write_text(yaml.safe_dump(doc, sort_keys=False))
+    result = runner.invoke(app, ["review", str(study), "-o", str(tmp_path / "rep")])
+    assert result.exit_code == 2, result.output
+    said = " ".join(result.output.split())
+    assert "attributes.exterior_noise_dba_100ft" in said and candidate.name in said, said
+
+
 def test_findings_name_each_candidate_and_follow_the_verdicts(reviewed):
     _, review, doc = reviewed
     assert len(doc.findings) == len(review.candidates)
