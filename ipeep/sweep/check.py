@@ -1,13 +1,13 @@
-"""Check a sweep plan as fully as the files it changes, before any case runs (``ipeep validate PLAN``)."""
+"""Check a sweep plan (``ipeep validate PLAN``) as fully as the files it changes, and its baseline case."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from ipeep.errors import InputError, Problem
-from ipeep.sweep.cases import build_context, case_inputs
+from ipeep.sweep.cases import build_context, case_context, case_inputs, run_case
 from ipeep.sweep.plan import FILE_AXES, Case, SweepPlan, expand, load_plan, si_value
-from ipeep.sweep.runner import check_axes
+from ipeep.sweep.runner import check_axes, check_baseline
 
 MAX_CHECKED_CASES = 100
 """Cases of a plan validated by a check: all of a small plan, else those holding each axis's extreme values and an
@@ -17,8 +17,9 @@ MAX_REPORTED = 5
 
 def check_plan(path: str | Path) -> SweepPlan:
     """Load a plan and check everything a sweep would refuse: its base files, its axis paths, the count of its
-    cases, and its cases' inputs, each built and validated like an input file (every case of a small plan; of a
-    large one those holding each axis's extreme values and an even sample).
+    cases, its cases' inputs, each built and validated like an input file (every case of a small plan; of a
+    large one those holding each axis's extreme values and an even sample), and its baseline case, run once as
+    a sweep runs it before any other (its outputs, e.g. a name the results do not have, are read from that run).
 
     Parameters
     ----------
@@ -54,6 +55,7 @@ def check_plan(path: str | Path) -> SweepPlan:
                                             file))
     if problems:
         raise InputError(problems)
+    check_baseline(run_case(case_context(context, plan), cases[0]), Path(path))
     return plan
 
 

@@ -34,8 +34,8 @@ def sweep(
     retry_failed: Annotated[bool, typer.Option("--retry-failed", help="run again the cases that failed")] = False,
     summary_dir: Annotated[Path | None, typer.Option("--summary", help="write summary tables and plots to DIR",
                                                      callback=output_path("--summary"))] = None,
-    dry_run: Annotated[bool, typer.Option("--dry-run", help="check the plan as ipeep validate does, list the cases "
-                                          "and run nothing")] = False,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="check the plan as ipeep validate does (its baseline "
+                                          "case run once), list the cases and run no other")] = False,
     force: Annotated[bool, typer.Option("--force", help="write the --summary files into a folder that holds other "
                                         "files, beside them (they are never touched)")] = False,
     json_path: JsonOption = None,

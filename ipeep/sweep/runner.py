@@ -128,8 +128,9 @@ def _progress(total: int, label: str, enabled: bool) -> Iterator[Callable[[int],
         yield lambda n: bar.advance(task, n)
 
 
-def _check_baseline(record: dict[str, Any], plan_file: Path) -> None:
-    """Refuse a sweep whose baseline case fails (every case would)."""
+def check_baseline(record: dict[str, Any], plan_file: Path) -> None:
+    """Refuse a sweep whose baseline case fails (every case would), from the case's record
+    (:func:`ipeep.sweep.cases.run_case`)."""
     if record.get("error_kind") == "input":
         raise InputError(f"the baseline case fails: {record['error']}", file=str(plan_file))
     if record.get("error"):
@@ -202,7 +203,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
                         early.append(records)
                         continue
                     if base is not None:
-                        _check_baseline(records[0], plan_file)
+                        check_baseline(records[0], plan_file)
                         base = None
                     for held in [records, *early]:
                         journal.append(held)

@@ -90,6 +90,15 @@ def test_cli_sweep_writes_results_journal_summary_and_json(write_plan, base_dir)
     listed = runner.invoke(app, ["sweep", str(good), "--dry-run"])
     assert listed.exit_code == 0 and f"{len(AXES[0]['values']) + 1} cases" in listed.output
     assert runner.invoke(app, ["sweep", str(plan)]).exit_code == 2  # no output named
+    # an output the results do not have: validate and --dry-run refuse it as the sweep does (its baseline case)
+    unknown = write_plan(AXES[:1], name="unknown.yaml", options={"use_curve_speeds": False},
+                         outputs=[*OUTPUTS[:1], "summary.bogus_s"])
+    for args in (["validate", str(unknown)], ["sweep", str(unknown), "--dry-run"],
+                 ["sweep", str(unknown), "-o", str(base_dir / "u.csv"), "--in-process"]):
+        res = runner.invoke(app, args)
+        assert res.exit_code == 2 and "output 'summary.bogus_s'" in res.output and "unknown.yaml" in res.output, \
+            (args, res.output)
+    assert not (base_dir / "u.csv").exists()
     bad = write_plan([{"path": "trainset.nope", "values": [1]}], name="bad.yaml")
     res = runner.invoke(app, ["sweep", str(bad), "-o", str(base_dir / "b.csv")])
     assert res.exit_code == 2 and "axes.0.path: unknown field" in res.output
