@@ -6,8 +6,13 @@ of the drawing functions, and so matplotlib, a single time, then starts the work
 that import, and the main process never imports matplotlib. A figure is a job: the name of a function of that
 module that returns PNG bytes, and its (picklable) arguments; :meth:`FigurePool.render` returns its
 :class:`concurrent.futures.Future`, which a :class:`~ipeep.report.document.Figure` holds until the report is
-written. The first process only watches its workers: a worker that dies fails the figures still waited for,
-so nothing waits for ever.
+written. The first process watches its workers: a worker that dies fails the figures still waited for, so
+nothing waits for ever. Nor do the pool's processes outlive the main process, however it ends (``kill``, a batch
+scheduler, the OOM killer): a thread of the first process waits on the pipe from the main process that
+:mod:`multiprocessing` gives every child (:func:`multiprocessing.parent_process`, at end of file once the main
+process is gone), then stops the workers and ends the first process; a worker ends by itself once its first
+process is gone. Where the pipe cannot tell (another process holds a copy of its write end), a process that has
+a new parent (POSIX) ends within :data:`WATCH_S`.
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ from __future__ import annotations
 import gc
 import itertools
 import multiprocessing
+import os
 import pickle
 import queue
 import signal
@@ -31,6 +37,10 @@ POLL_S = 0.25
 """How often [s] the main process checks that the pool is alive while it waits for a figure."""
 STOP_S = 10.0
 """How long [s] closing the pool waits for its processes to end before stopping them."""
+WATCH_S = 0.5
+"""How often [s] a pool's process that waits checks that its parent is alive, where the pipe from the parent
+alone cannot tell (a copy of its write end held by another process the parent forked); a check is a system call
+or two, and waiting on a job or on the pipe returns as soon as it is ready, so this delays no figure."""
 
 
 def _picklable(exc: BaseException) -> BaseException:
@@ -42,12 +52,45 @@ def _picklable(exc: BaseException) -> BaseException:
     return exc
 
 
+def _orphaned(ppid: int) -> bool:
+    """Whether this process's parent has ended: the pipe from it is at end of file, or (POSIX) this process has
+    another parent than ``ppid``, the one it started with."""
+    parent = multiprocessing.parent_process()
+    return (parent is not None and not parent.is_alive()) or os.getppid() != ppid
+
+
+def _watch(procs: list[Any], ppid: int) -> None:
+    """A thread of the first process: once the main process is gone, stop the workers of ``procs`` started so
+    far and end the first process at once (nothing is left to send the figures to, and a queue's thread could
+    wait for ever on a full pipe that nobody reads); a worker started meanwhile ends by itself (:func:`_serve`)."""
+    parent = multiprocessing.parent_process()
+    sentinels = [] if parent is None else [parent.sentinel]
+    while not wait(sentinels, timeout=WATCH_S) and not _orphaned(ppid):
+        pass
+    try:
+        for proc in list(procs):
+            if proc.pid is not None:
+                proc.terminate()
+    finally:
+        os._exit(0)
+
+
 def _serve(module: str, jobs: Any, results: Any) -> None:
     """A worker: draw the jobs of ``jobs`` (key, function name, arguments) until a None, each PNG or error to
-    ``results`` under its key."""
+    ``results`` under its key; end at once when the first process is gone (checked every :data:`WATCH_S` while
+    no job comes)."""
+    ppid = os.getppid()
     mod = import_module(module)
     try:
-        while (job := jobs.get()) is not None:
+        while True:
+            try:
+                job = jobs.get(timeout=WATCH_S)
+            except queue.Empty:
+                if _orphaned(ppid):  # the first process is gone: nothing would stop this one
+                    os._exit(0)
+                continue
+            if job is None:
+                return
             key, name, args = job
             try:
                 results.put((key, None, getattr(mod, name)(*args)))
@@ -61,7 +104,10 @@ def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> N
     """The pool's first process: import ``module`` once and call its ``warm_up()`` if it has one, start the
     workers from here (sharing the import and what the warm-up loaded, frozen out of the garbage collector's
     sight: :func:`gc.freeze`), and report a worker that ends abnormally (the main process then fails the figures
-    it waits for)."""
+    it waits for). From the start, a thread (:func:`_watch`) ends this process and its workers once the main
+    process is gone."""
+    procs: list[Any] = []
+    threading.Thread(target=_watch, args=(procs, os.getppid()), name="ipeep-figures-watch", daemon=True).start()
     try:
         warm_up = getattr(import_module(module), "warm_up", None)
         if warm_up is not None:
@@ -75,9 +121,10 @@ def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> N
     except KeyboardInterrupt:
         return
     context = multiprocessing.get_context(method)
-    procs = [context.Process(target=_serve, args=(module, jobs, results)) for _ in range(workers)]
-    for proc in procs:
+    for _ in range(workers):
+        proc = context.Process(target=_serve, args=(module, jobs, results))
         proc.start()
+        procs.append(proc)
 
     def stop(*_: object) -> None:  # the pool is closed on an error: the workers stop at once, with this process
         for proc in procs:

@@ -1,16 +1,22 @@
 """The figure pool (ipeep.report.pool): results, errors and a dying worker reach the futures; nothing hangs.
 
 The jobs here are functions of the standard library or of small modules the tests write, so the tests fork but
-never import matplotlib.
+never import matplotlib (but for one, where the main process is killed before its first process has imported it).
 """
 
+import os
+import signal
+import subprocess
 import sys
 import time
 from concurrent.futures import CancelledError
+from pathlib import Path
 
 import pytest
 
-from ipeep.report.pool import FigurePool
+from ipeep.report.pool import WATCH_S, FigurePool
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_jobs_come_back_in_their_own_futures():
@@ -73,3 +79,116 @@ def test_a_failing_warm_up_fails_every_figure(tmp_path, monkeypatch):
     with FigurePool("ipeep_test_cold") as pool:
         with pytest.raises(OSError, match="no fonts"):
             pool.render("anything").result(timeout=30)
+
+
+# --- the main process killed (audit8 D4): no process of the pool outlives it ---------------------------------------
+
+POOL_MAIN = """
+import os, sys, time
+from ipeep.report.pool import WATCH_S, FigurePool
+pool = FigurePool(sys.argv[1], workers=2)
+if sys.argv[2:]:
+    pool.render(*sys.argv[2:3], float(sys.argv[3]))  # one worker busy drawing, the other waiting for a job
+print(os.getpid(), pool._first.pid, flush=True)
+time.sleep(120)
+"""
+linux_proc = pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc")
+
+
+def _stat(pid: int) -> tuple[str, int] | None:
+    """State and parent of a running process (None once it has ended, a zombie included)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+    except (FileNotFoundError, ProcessLookupError):
+        return None
+    return None if fields[0] in "ZXx" else (fields[0], int(fields[1]))
+
+
+def _children(pid: int) -> set[int]:
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and (stat := _stat(int(entry.name))) is not None and stat[1] == pid:
+            found.add(int(entry.name))
+    return found
+
+
+def _until(condition, timeout: float) -> bool:
+    end = time.monotonic() + timeout
+    while not (done := condition()) and time.monotonic() < end:
+        time.sleep(0.05)
+    return bool(done)
+
+
+def _start_pool(tmp_path: Path, *args: str) -> tuple[subprocess.Popen, int, int]:
+    """A process holding a pool (``args``: its module and an optional job), its pid and its first process's."""
+    (tmp_path / "tmp").mkdir()
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(tmp_path / "tmp")}
+    main = subprocess.Popen([sys.executable, "-c", POOL_MAIN, *args], stdout=subprocess.PIPE, text=True, env=env,
+                            cwd=tmp_path)
+    pids = main.stdout.readline().split()
+    assert len(pids) == 2, f"the pool's process did not start (exit code {main.poll()})"
+    return main, int(pids[0]), int(pids[1])
+
+
+def _gone(pool: set[int], first: int) -> bool:
+    """Whether every process of ``pool`` has ended, after adding to it the workers ``first`` has started."""
+    if _stat(first) is not None:
+        pool |= _children(first)
+    return all(_stat(pid) is None for pid in pool)
+
+
+def _kill_all(pids: set[int]) -> None:
+    for pid in pids:
+        if _stat(pid) is not None:
+            os.kill(pid, signal.SIGKILL)
+
+
+@linux_proc
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+def test_the_pool_ends_with_its_main_process_however_killed(tmp_path, sig):
+    main, main_pid, first = _start_pool(tmp_path, "time", "sleep", "60")
+    pool = {first}
+    try:
+        assert _until(lambda: len(_children(first)) == 2, 30), "the workers did not start"
+        pool |= _children(first)
+        os.kill(main_pid, sig)  # the main process alone, as `kill PID`, a batch scheduler or the OOM killer do
+        main.wait(10)
+        assert _until(lambda: _gone(pool, first), 3), \
+            f"pool processes left running: {[pid for pid in pool if _stat(pid) is not None]}"
+        assert list((tmp_path / "tmp").iterdir()) == []
+    finally:
+        _kill_all(pool | {main_pid})
+        main.wait(10)
+
+
+@linux_proc
+def test_the_pool_ends_with_its_main_process_killed_while_it_imports_the_figures(tmp_path):
+    main, main_pid, first = _start_pool(tmp_path, "ipeep.review.figures")  # the real module: matplotlib
+    pool = {first}
+    try:
+        os.kill(main_pid, signal.SIGKILL)
+        main.wait(10)
+        # the first process ends without finishing the import (or stops the workers it has started)
+        assert _until(lambda: _gone(pool, first), 3), \
+            f"pool processes left running: {[pid for pid in pool if _stat(pid) is not None]}"
+    finally:
+        _kill_all(pool | _children(first) | {main_pid})
+        main.wait(10)
+
+
+@linux_proc
+def test_workers_end_by_themselves_once_their_first_process_is_gone_too(tmp_path):
+    main, main_pid, first = _start_pool(tmp_path, "time")  # both workers waiting for a job
+    pool = {first}
+    try:
+        assert _until(lambda: len(_children(first)) == 2, 30), "the workers did not start"
+        workers = _children(first)
+        pool |= workers
+        os.kill(first, signal.SIGKILL)  # e.g. the OOM killer, twice
+        os.kill(main_pid, signal.SIGKILL)
+        main.wait(10)
+        assert _until(lambda: all(_stat(pid) is None for pid in workers), 2 + 2 * WATCH_S), \
+            f"workers left running: {[pid for pid in workers if _stat(pid) is not None]}"
+    finally:
+        _kill_all(pool | {main_pid})
+        main.wait(10)
