@@ -55,26 +55,34 @@ class Comparison:
     runs: tuple[Run, ...]
     labels: tuple[str, ...]
 
-    def to_frame(self) -> pd.DataFrame:
-        """One row per train (indexed by name): run and running time [s], top and average speed [m/s], net
-        energy [kWh], intensities, fuel [US gal], seats, mass [kg], and each train's run-time difference [s]
-        and net-energy difference [%] from the first."""
-        from ipeep.frames import frame
+    def table(self) -> list[dict[str, Any]]:
+        """One record per train (SI, unit-suffixed keys, :data:`TABLE_COLUMNS` after ``train``): run and running
+        time [s], top and average speed [m/s], net energy [kWh], intensities, fuel [US gal], seats, mass [kg],
+        and each train's run-time difference [s] and net-energy difference [%] from the first.
 
-        rows = []
+        A figure a train does not have is None: the fuel of an electric train, the energy per seat of a train
+        without seats, and the energy difference when the first train's net energy is zero.
+        """
+        records = []
         t0 = self.runs[0].summary["run_time_s"]
         e0 = self.runs[0].energy["net_input"]
         for label, run in zip(self.labels, self.runs, strict=True):
             s, e, i = run.summary, run.energy, run.intensity
-            rows.append({"train": label, "run_time_s": s["run_time_s"], "run_time_difference_s": s["run_time_s"] - t0,
-                         "running_time_s": s["running_time_s"], "top_speed_m_per_s": s["top_speed_m_per_s"],
-                         "average_speed_m_per_s": s["average_speed_m_per_s"], "net_input_kwh": e["net_input"],
-                         "net_input_difference_percent": 100.0 * (e["net_input"] - e0) / e0 if e0 else float("nan"),
-                         "kwh_per_car_mile": i["kwh_per_car_mile"],
-                         "wh_per_seat_mile": float("nan") if i["wh_per_seat_mile"] is None else i["wh_per_seat_mile"],
-                         "fuel_gallons": e.get("fuel_gallons", float("nan")), "seats": s["seats"],
-                         "mass_kg": s["mass_kg"]})
-        return frame(rows, index="train")
+            records.append({
+                "train": label, "run_time_s": s["run_time_s"], "run_time_difference_s": s["run_time_s"] - t0,
+                "running_time_s": s["running_time_s"], "top_speed_m_per_s": s["top_speed_m_per_s"],
+                "average_speed_m_per_s": s["average_speed_m_per_s"], "net_input_kwh": e["net_input"],
+                "net_input_difference_percent": 100.0 * (e["net_input"] - e0) / e0 if e0 else None,
+                "kwh_per_car_mile": i["kwh_per_car_mile"], "wh_per_seat_mile": i["wh_per_seat_mile"],
+                "fuel_gallons": e.get("fuel_gallons"), "seats": s["seats"], "mass_kg": s["mass_kg"]})
+        return records
+
+    def to_frame(self) -> pd.DataFrame:
+        """:meth:`table` as a DataFrame indexed by train, with ``attrs["units"]``; a figure a train does not have
+        is NaN (pandas' missing value)."""
+        from ipeep.frames import frame
+
+        return frame([{k: math.nan if v is None else v for k, v in r.items()} for r in self.table()], index="train")
 
     def trajectories(self, **step: float) -> pd.DataFrame:
         """Every train's trajectory in one long DataFrame with a ``train`` column.
@@ -98,7 +106,7 @@ class Comparison:
     def to_dict(self) -> dict[str, Any]:
         """The table (SI, unit-suffixed keys) and each run's JSON layout."""
         return {"corridor": self.corridor.name, "trains": list(self.labels),
-                "table": [{"train": k, **v} for k, v in self.to_frame().to_dict("index").items()],
+                "table": self.table(),
                 "runs": [r.to_dict() for r in self.runs]}
 
     def plot(self, directory: str | Path, *, units: str = "us") -> list[Path]:
@@ -231,7 +239,6 @@ def cli(
 def _print(result: Comparison, units: str) -> None:
     from rich.table import Table
 
-    df = result.to_frame()
     table = Table(title=f"{len(result.runs)} trainsets on {result.corridor.name} (differences from "
                         f"{result.labels[0]})", title_justify="left")
     per = "mi" if units == "us" else "km"
@@ -239,15 +246,15 @@ def _print(result: Comparison, units: str) -> None:
     for name in ("trainset", "run time", "difference", "top speed", "average speed", "net energy", "energy",
                  f"kWh / car-{per}", f"Wh / seat-{per}", "fuel"):
         table.add_column(name, justify="left" if name == "trainset" else "right")
-    for label, row in df.iterrows():
-        fuel = row["fuel_gallons"]
-        table.add_row(label, _hms(row["run_time_s"]),
+    for row in result.table():
+        fuel, per_seat, energy = row["fuel_gallons"], row["wh_per_seat_mile"], row["net_input_difference_percent"]
+        table.add_row(row["train"], _hms(row["run_time_s"]),
                       ("+" if row["run_time_difference_s"] >= 0 else "") + f"{row['run_time_difference_s']:.0f} s",
                       display(row["top_speed_m_per_s"], "speed", units, 1),
                       display(row["average_speed_m_per_s"], "speed", units, 1), f"{row['net_input_kwh']:,.0f} kWh",
-                      f"{row['net_input_difference_percent']:+.1f} %", f"{row['kwh_per_car_mile'] * scale:.2f}",
-                      "-" if math.isnan(row["wh_per_seat_mile"]) else f"{row['wh_per_seat_mile'] * scale:.1f}",
-                      "-" if math.isnan(fuel) else display(fuel * US_GALLON_M3, "volume", units, 0))
+                      "-" if energy is None else f"{energy:+.1f} %", f"{row['kwh_per_car_mile'] * scale:.2f}",
+                      "-" if per_seat is None else f"{per_seat * scale:.1f}",
+                      "-" if fuel is None else display(fuel * US_GALLON_M3, "volume", units, 0))
     console.print(table)
     console.print(f"distance {display(result.runs[0].summary['distance_m'], 'distance', units, 1)}; "
                   f"{sum(1 for s in result.runs[0].stations if s['stop'])} stops", highlight=False)

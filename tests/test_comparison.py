@@ -55,6 +55,21 @@ def test_compare_cli_writes_table_csv_workbook_and_plots(tmp_path):
     assert {p.name for p in (tmp_path / "plots").iterdir()} >= {"profile.png", "stringline.png", "time_gap.png"}
 
 
+def test_an_electric_train_has_no_fuel_figure_in_the_json_table_and_frame(tmp_path):
+    # the electric trains of the NEC burn no fuel (and ``--json`` refused the NaN standing for it)
+    res = runner.invoke(app, ["compare", "metroliner", "tgv-pse", "nec-washington-new-york", "--json",
+                              str(tmp_path / "c.json")])
+    assert res.exit_code == 0, res.output
+    table = json.loads((tmp_path / "c.json").read_text())["table"]
+    assert [r["fuel_gallons"] for r in table] == [None, None]
+    assert table[1]["net_input_difference_percent"] == pytest.approx(
+        100 * (table[1]["net_input_kwh"] / table[0]["net_input_kwh"] - 1))
+    df = compare([ipeep.load(FILES["trainsets/metroliner.yaml"]), ipeep.load(FILES["trainsets/f40ph-amfleet.yaml"])],
+                 ipeep.load(FILES["corridors/nec-washington-new-york.yaml"]), civil_only=True).to_frame()
+    assert df["fuel_gallons"].dtype == float and np.isnan(df["fuel_gallons"].iloc[0])
+    assert df["fuel_gallons"].iloc[1] > 0 and df.attrs["units"]["fuel_gallons"] == "US gal"
+
+
 @pytest.mark.parametrize("args", [["la-san-diego"], ["lrc", "la-san-diego", "--every", "5 kg"],
                                   ["la-san-diego", "lrc"]])
 def test_compare_bad_input_exits_2(args):
