@@ -31,6 +31,10 @@ from ipeep.model import Corridor, PropulsionType, Trainset
 from ipeep.model.vehicle import Strength, VehicleType
 from ipeep.units import LBF_N
 
+MAX_REINFORCEMENT_RATIO = 10.0
+"""Most the table 2-4 buff load may exceed a structure's own for the reinforcement of sec. 2.9 to be estimated
+(:math:`\\Delta m_0 = f_s m (F_{AAR}/F - 1)` adds 90 % of the vehicle's mass at the default fraction): a weaker
+structure is a new design, not a reinforcement, and its figure more likely a slip of unit."""
 DRIVING_TYPES = (VehicleType.LOCOMOTIVE, VehicleType.POWER_CAR, VehicleType.CAB_CAR, VehicleType.MULTIPLE_UNIT)
 
 
@@ -165,6 +169,12 @@ def _structural(trainset: Trainset, empty_mass_kg: float, factors: ModificationF
         figures[key] = {"buff_load_n": actual, "buff_source": source, "required_n": required}
         if actual is None or actual >= required * (1 - 1e-9):
             continue
+        if required > MAX_REINFORCEMENT_RATIO * actual:
+            raise InputError(f"the buff load of {key} is {actual / 1e3:.4g} kN, less than 1/"
+                             f"{MAX_REINFORCEMENT_RATIO:g} of the {required / 1e3:.4g} kN of table 2-4: so weak a "
+                             "structure cannot be reinforced to AAR strength (sec. 2.9); check the figure and its "
+                             "unit",
+                             field=f"vehicle_types.{key}.strength.buff_load")
         primary[key] = factors.structural_mass_fraction * v.empty_mass * (required / actual - 1.0)
         old = v.strength.model_dump(exclude_none=True) if v.strength else {}
         update = {item: max(getattr(v.strength, item, None) or 0.0, requirement_n(item, empty_mass_kg))

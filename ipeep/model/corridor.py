@@ -66,7 +66,7 @@ class Section(Spec):
 class SpeedLimit(Section):
     """A civil (train-independent) speed restriction."""
 
-    speed: Speed = Field(ge=0)
+    speed: Speed = Field(gt=0, description="the limit; a train can neither pass nor leave a zero limit")
     reason: str = ""
 
 

@@ -57,13 +57,13 @@ class DevelopmentStatus(StrEnum):
 class Strength(Spec):
     """Structural strengths of tables 2-4 and 2-5 (None where the builder gave no figure)."""
 
-    buff_load: Force | None = Field(None, description="static end (buff) load without permanent deformation")
-    compressive_load_12in_above_draft: Force | None = None
-    anticlimber: Force | None = None
-    collision_post_attachment: Force | None = None
-    truck_attachment: Force | None = None
-    coupler_carrier: Force | None = None
-    draft_load: Force | None = None
+    buff_load: Force | None = Field(None, gt=0, description="static end (buff) load without permanent deformation")
+    compressive_load_12in_above_draft: Force | None = Field(None, gt=0)
+    anticlimber: Force | None = Field(None, gt=0)
+    collision_post_attachment: Force | None = Field(None, gt=0)
+    truck_attachment: Force | None = Field(None, gt=0)
+    coupler_carrier: Force | None = Field(None, gt=0)
+    draft_load: Force | None = Field(None, gt=0)
     crush_energy: Energy | None = Field(
         None, ge=0, description="energy the front-end structure absorbs by crushing in a collision (sec. 2.10)")
     standard: str | None = Field(None, description="the standard the structure was built to, e.g. 'UIC 566'")

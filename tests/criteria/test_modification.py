@@ -42,6 +42,35 @@ def test_structural_reinforcement_masses(foreign, nec):
     assert assess_crashworthiness(modified).status is Status.PASS
 
 
+def test_a_structure_far_below_table_2_4_is_refused_naming_its_strength(foreign, nec):
+    # 1 N of buff load (a slip of unit) would add 10^10 kg of reinforcement: refused, naming the field
+    weak = edit(foreign, "vehicle_types.coach.strength.buff_load", 1.0)
+    with pytest.raises(InputError) as err:
+        modify(weak, nec)
+    assert err.value.problems[0].field == "vehicle_types.coach.strength.buff_load"
+    assert "cannot be reinforced" in str(err.value)
+    # a tenth of the requirement is still a reinforcement: +90 % of the vehicle's mass at the default fraction
+    tenth = edit(foreign, "vehicle_types.coach.strength.buff_load", 800_000 * LBF_N / 10 * (1 + 1e-9))
+    a = next(m for m in modify(tenth, nec)[1] if m.area == "a")
+    assert a.figures["primary_kg"] > 4 * 0.1 * 42000 * 8.99
+
+
+def test_zero_or_negative_strengths_are_refused_by_the_schema(tmp_path):
+    from typer.testing import CliRunner
+
+    from ipeep.cli import app
+    from ipeep.data import bundled_files
+
+    text = bundled_files()["trainsets/tgv-pse.yaml"].read_text()
+    assert "buff_load: 2000 kN" in text
+    for value in ("0 kN", "-2000 kN"):
+        bad = tmp_path / "tgv.yaml"
+        bad.write_text(text.replace("buff_load: 2000 kN", f"buff_load: {value}", 1))
+        res = CliRunner().invoke(app, ["validate", str(bad)])
+        assert res.exit_code == 2 and "strength.buff_load" in res.output and "greater than 0" in res.output, \
+            res.output
+
+
 def test_all_five_areas_and_compatibility_afterwards(foreign, nec):
     modified, mods = modify(foreign, nec)
     assert {m.area for m in mods} == set("abcde")

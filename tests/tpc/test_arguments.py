@@ -117,8 +117,9 @@ def test_run_names_the_route_file_of_a_problem_found_while_running(tmp_path):
     limits = [dict(doc["speed_limits"][0], speed="0 mph"), *doc["speed_limits"][1:]]
     route = _corridor_file(tmp_path, speed_limits=limits)
     res = CliRunner().invoke(_app(), ["run", TRAIN, str(route)])
-    assert res.exit_code == 2, res.output
-    assert f"{route}: zero-speed zone" in " ".join(res.output.split())
+    assert res.exit_code == 2, res.output  # a zero limit is refused with the file, before any run
+    assert f"{route}" in res.output and "speed_limits.0.speed" in " ".join(res.output.split())
+    assert CliRunner().invoke(_app(), ["validate", str(route)]).exit_code == 2
     steep = _corridor_file(tmp_path, elevation=[{"position": "0 mi", "elevation": "0 ft"},
                                                 {"position": "0.1 mi", "elevation": "528 ft"},
                                                 {"position": "127.9 mi", "elevation": "528 ft"}])
