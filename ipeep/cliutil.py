@@ -131,9 +131,12 @@ def output_option(flag: str, help: str, *, folder: bool = False) -> Any:
     return Annotated[Path | None, typer.Option(flag, help=help, callback=check)]
 
 
-def marks_output(flag: str, *suffixes: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+def marks_output(flag: str, *suffixes: str, whole_folder: bool = False) -> Callable[[Callable[..., Any]],
+                                                                                 Callable[..., Any]]:
     """Mark an option's typer callback as naming an output path, so that :func:`command` refuses two outputs of one
-    command line at the same path (``--json r.out --csv r.out`` would keep only the one written last).
+    command line at the same path (``--json r.out --csv r.out`` would keep only the one written last), or one
+    inside a folder that another writes as a whole (``review -o rep --json rep/r.json``: the folder holds only
+    what its own output writes).
 
     Parameters
     ----------
@@ -141,24 +144,27 @@ def marks_output(flag: str, *suffixes: str) -> Callable[[Callable[..., Any]], Ca
         The option, for the message.
     *suffixes : str
         Suffixes of further files the output brings beside it (a sweep's journal, ``.journal.jsonl``).
+    whole_folder : bool
+        The option names a folder that ipeep writes as a whole (:func:`ipeep.io.output.write_folder_atomic`).
     """
 
     def mark(callback: Callable[..., Any]) -> Callable[..., Any]:
-        callback.ipeep_output = (flag, suffixes)  # type: ignore[attr-defined]
+        callback.ipeep_output = (flag, suffixes, whole_folder)  # type: ignore[attr-defined]
         return callback
 
     return mark
 
 
-def output_path(flag: str, *suffixes: str) -> Callable[[Any], Any]:
+def output_path(flag: str, *suffixes: str, whole_folder: bool = False) -> Callable[[Any], Any]:
     """A typer callback that keeps an output option's value as it is and marks it (:func:`marks_output`), for
     outputs checked by the command itself (a sweep's results table, a report folder)."""
-    return marks_output(flag, *suffixes)(lambda value: value)
+    return marks_output(flag, *suffixes, whole_folder=whole_folder)(lambda value: value)
 
 
 @functools.cache
-def _output_parameters(func: Callable[..., Any]) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
-    """The parameters of a command that name outputs: (name, flag, suffixes), from the marks of their callbacks
+def _output_parameters(func: Callable[..., Any]) -> tuple[tuple[str, str, tuple[str, ...], bool], ...]:
+    """The parameters of a command that name outputs: (name, flag, suffixes, whole folder), from the marks of their
+    callbacks
     (an annotation that cannot be evaluated here, a type named for the type checker only, holds no mark)."""
     found = []
     for name, hint in func.__annotations__.items():
@@ -175,15 +181,17 @@ def _output_parameters(func: Callable[..., Any]) -> tuple[tuple[str, str, tuple[
 
 
 def check_distinct_outputs(func: Callable[..., Any], kwargs: dict[str, Any]) -> None:
-    """Refuse a command line that names one path for two of its outputs (:func:`marks_output`).
+    """Refuse a command line that names one path for two of its outputs, or one inside a folder that another writes
+    as a whole (:func:`marks_output`).
 
     Raises
     ------
     InputError
         Naming both options and the path.
     """
-    seen: dict[Path, str] = {}
-    for name, flag, suffixes in _output_parameters(func):
+    seen: dict[Path, tuple[str, str, str]] = {}  # path -> (what it is, its option, the value given)
+    folders: list[tuple[Path, str]] = []
+    for name, flag, suffixes, whole_folder in _output_parameters(func):
         value = kwargs.get(name)
         if value is None:
             continue
@@ -191,9 +199,16 @@ def check_distinct_outputs(func: Callable[..., Any], kwargs: dict[str, Any]) -> 
         beside = [(base.with_name(base.name + s), f"the {s} beside {flag}") for s in suffixes]
         for path, what in ((base, flag), *beside):
             if path in seen:
-                raise InputError(f"{seen[path]} and {what} name the same file; give each output its own path",
+                raise InputError(f"{seen[path][0]} and {what} name the same file; give each output its own path",
                                  field=flag, file=str(value))
-            seen[path] = what
+            seen[path] = (what, flag, str(value))
+        if whole_folder:
+            folders.append((base, flag))
+    for folder, flag in folders:
+        for path, (what, option, value) in seen.items():
+            if path != folder and path.is_relative_to(folder):
+                raise InputError(f"{what} lies inside the folder {flag} writes as a whole (it holds only what "
+                                 f"{flag} writes); give {what} a path outside it", field=option, file=value)
 
 
 JsonOption = output_option("--json", "write machine-readable SI results to PATH")

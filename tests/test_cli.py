@@ -268,7 +268,17 @@ def test_two_outputs_at_one_path_are_refused_before_any_model_runs(tmp_path, tra
         result = runner.invoke(app, args)
         said = " ".join(result.output.split())
         assert result.exit_code == 2 and "name the same file" in said and all(f in said for f in flags), said
-    assert list(tmp_path.glob("s.csv*")) == [] and not same.exists()
+    # an output inside a folder another writes as a whole: refused before any model runs, as the folder would be
+    rep, summary = tmp_path / "rep", tmp_path / "summary"
+    for args, flags in (
+            (["review", "nec", "-o", str(rep), "--json", str(rep / "r.json")], ("--json", "--out")),
+            (["sweep", plan, "-o", str(summary / "s.csv"), "--summary", str(summary)], ("--output", "--summary")),
+            (["sweep", plan, "-o", str(tmp_path / "s.csv"), "--summary", str(summary), "--json",
+              str(summary / "deep" / "s.json")], ("--json", "--summary"))):
+        result = runner.invoke(app, args)
+        said = " ".join(result.output.split())
+        assert result.exit_code == 2 and "lies inside the folder" in said and all(f in said for f in flags), said
+    assert list(tmp_path.glob("s.csv*")) == [] and not same.exists() and not rep.exists() and not summary.exists()
     monkeypatch.undo()
     ok = runner.invoke(app, ["run", train, route, "--json", str(tmp_path / "r.json"), "--csv", str(tmp_path / "r.csv")])
     assert ok.exit_code == 0, ok.output

@@ -20,7 +20,7 @@ def review(
     study: Annotated[str | None, typer.Argument(help="study file or bundled study name; default: the bundled NEC "
                                                     "study")] = None,
     out: Annotated[Path | None, typer.Option("-o", "--out", help="report folder (default ./ipeep-review-<study>)",
-                                             callback=output_path("--out"))] = None,
+                                             callback=output_path("--out", whole_folder=True))] = None,
     candidate: Annotated[list[str] | None, typer.Option("--candidate", help="review only this candidate "
                                                         "(repeatable)")] = None,
     force: Annotated[bool, typer.Option("--force", help="write the report into a folder that holds other files, "

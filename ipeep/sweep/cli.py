@@ -33,7 +33,7 @@ def sweep(
     = False,
     retry_failed: Annotated[bool, typer.Option("--retry-failed", help="run again the cases that failed")] = False,
     summary_dir: Annotated[Path | None, typer.Option("--summary", help="write summary tables and plots to DIR",
-                                                     callback=output_path("--summary"))] = None,
+                                                     callback=output_path("--summary", whole_folder=True))] = None,
     dry_run: Annotated[bool, typer.Option("--dry-run", help="check the plan as ipeep validate does (its baseline "
                                           "case run once), list the cases and run no other")] = False,
     force: Annotated[bool, typer.Option("--force", help="write the --summary files into a folder that holds other "
