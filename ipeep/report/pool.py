@@ -75,10 +75,22 @@ def _watch(procs: list[Any], ppid: int) -> None:
         os._exit(0)
 
 
+def _flush(results: Any, ppid: int) -> None:
+    """Wait until what this worker has sent to ``results`` is in the pipe, as leaving would; but end this worker
+    at once if its first process is gone while it waits: the main process has then stopped reading (it cancelled
+    the pool, or is gone), and the worker would wait for ever."""
+    results.close()
+    flushed = threading.Thread(target=results.join_thread, name="ipeep-figures-flush", daemon=True)
+    flushed.start()
+    while flushed.join(WATCH_S) is None and flushed.is_alive():
+        if _orphaned(ppid):
+            os._exit(0)
+
+
 def _serve(module: str, jobs: Any, results: Any) -> None:
     """A worker: draw the jobs of ``jobs`` (key, function name, arguments) until a None, each PNG or error to
     ``results`` under its key; end at once when the first process is gone (checked every :data:`WATCH_S` while
-    no job comes)."""
+    no job comes, or while what was sent waits for a reader: :func:`_flush`)."""
     ppid = os.getppid()
     mod = import_module(module)
     try:
@@ -90,6 +102,7 @@ def _serve(module: str, jobs: Any, results: Any) -> None:
                     os._exit(0)
                 continue
             if job is None:
+                _flush(results, ppid)
                 return
             key, name, args = job
             try:
@@ -129,7 +142,7 @@ def _start(module: str, workers: int, jobs: Any, results: Any, method: str) -> N
     def stop(*_: object) -> None:  # the pool is closed on an error: the workers stop at once, with this process
         for proc in procs:
             proc.terminate()
-        raise SystemExit(0)
+        os._exit(0)  # not SystemExit: leaving would wait for what this process sent, which nobody reads now
 
     signal.signal(signal.SIGTERM, stop)  # only here: the workers, forked before, keep the default
     running = {proc.sentinel: proc for proc in procs}

@@ -192,3 +192,47 @@ def test_workers_end_by_themselves_once_their_first_process_is_gone_too(tmp_path
     finally:
         _kill_all(pool | {main_pid})
         main.wait(10)
+
+
+BIG_RESULT_MODULE = """
+import os, time
+def big(delay, size):
+    time.sleep(delay)
+    return os.urandom(size)
+"""
+CANCEL_WITHOUT_FIRST = """
+import os, signal, sys, time
+from ipeep.report.pool import FigurePool
+pool = FigurePool("ipeep_test_big", workers=1)
+pool.render("big", 0.0, 1).result(30)  # the worker is up
+print(os.getpid(), pool._first.pid, flush=True)
+sys.stdin.readline()
+pool.render("big", 1.0, 8_000_000)  # far more than a pipe holds, sent once nobody reads
+time.sleep(0.3)  # the worker has taken it
+os.kill(pool._first.pid, signal.SIGKILL)  # the first process dies (the OOM killer; or SIGTERM as it starts)
+pool._first.join()
+pool.close(cancel=True)  # the review fails meanwhile: the main process stops reading
+print("closed", flush=True)
+time.sleep(120)
+"""
+
+
+@linux_proc
+def test_a_worker_whose_first_process_is_gone_does_not_wait_for_ever_to_send(tmp_path):
+    (tmp_path / "ipeep_test_big.py").write_text(BIG_RESULT_MODULE)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), str(ROOT)])}
+    main = subprocess.Popen([sys.executable, "-c", CANCEL_WITHOUT_FIRST], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    main_pid, first = (int(pid) for pid in main.stdout.readline().split())
+    workers = set()
+    try:
+        assert _until(lambda: len(_children(first)) == 1, 30), "the worker did not start"
+        workers = _children(first)
+        main.stdin.write("go\n")
+        main.stdin.flush()
+        assert main.stdout.readline() == "closed\n"
+        assert _until(lambda: all(_stat(pid) is None for pid in workers), 3 + 2 * WATCH_S), \
+            f"worker left waiting to send: {[pid for pid in workers if _stat(pid) is not None]}"
+    finally:
+        _kill_all(workers | {first, main_pid})
+        main.wait(10)
