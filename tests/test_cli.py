@@ -189,8 +189,8 @@ def test_output_paths_are_checked_before_any_model_runs(tmp_path, trainset_doc, 
     result = runner.invoke(app, ["examples", "--copy", str(mine)])
     assert result.exit_code == 2 and "is a file" in result.output and mine.read_text() == "mine"
     plan = bundled_files()["sweeps/nec-mass.yaml"]
-    for target, message in ((tmp_path / "dir.csv", "is a folder"), (mine.with_suffix(".csv"), "no sweep journal")):
-        if target.suffix == ".csv" and not target.exists() and "journal" in message:
+    for target, message in ((tmp_path / "dir.csv", "is a folder"), (mine.with_suffix(".csv"), "not written by ipeep")):
+        if target.suffix == ".csv" and not target.exists() and "ipeep" in message:
             target.write_text("a,b\n")
         result = runner.invoke(app, ["sweep", str(plan), "-o", str(target)])
         assert result.exit_code == 2 and message in result.output, result.output

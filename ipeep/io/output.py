@@ -72,6 +72,13 @@ def _read_record() -> dict[str, str]:
     return {k: v for k, v in data.items() if isinstance(k, str) and isinstance(v, str)}
 
 
+def file_digest(path: str | Path) -> str | None:
+    """SHA-256 (hex) of a file, None if it is larger than :data:`MAX_HASHED_BYTES` or cannot be read: how ipeep
+    tells that a file it wrote still holds what it wrote (the record of written files, an output folder's
+    marker, a sweep journal's record of its table)."""
+    return _digest(Path(path))
+
+
 def _digest(path: Path) -> str | None:
     """SHA-256 of a regular file, None if it is larger than :data:`MAX_HASHED_BYTES` or cannot be read."""
     digest = hashlib.sha256()
@@ -370,8 +377,10 @@ def write_csv_atomic(path: str | Path, header: Sequence[str], rows: Iterable[Seq
 
 # ---- output folders ------------------------------------------------------------------------------------------
 
-def _read_marker(folder: Path) -> set[str] | None:
-    """The files a folder's marker says ipeep wrote, or None when it has no (readable) marker."""
+def _read_marker(folder: Path) -> dict[str, frozenset[str]] | None:
+    """What a folder's marker says ipeep wrote: each file's relative path and the SHA-256 digests its content may
+    have (an empty set for a marker of an earlier version, which lists names only: any content is taken as
+    ipeep's); None when the folder has no (readable) marker."""
     marker = folder / MARKER
     try:
         if not marker.is_file() or marker.stat().st_size > 10_000_000:
@@ -382,7 +391,18 @@ def _read_marker(folder: Path) -> set[str] | None:
     files = data.get("files") if isinstance(data, dict) else None
     if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
         return None
-    return set(files)
+    if "sha256" not in data:  # written by ipeep before 0.9 (names only)
+        return dict.fromkeys(files, frozenset())
+    digests = data["sha256"]
+    if not isinstance(digests, dict):
+        return None
+    owned = {}
+    for name, value in digests.items():
+        value = [value] if isinstance(value, str) else value
+        if not isinstance(value, list) or not value or not all(isinstance(v, str) and v for v in value):
+            return None
+        owned[name] = frozenset(value)
+    return owned  # a name listed in "files" without a digest is not ipeep's (added to the marker by hand)
 
 
 def _contents(folder: Path) -> tuple[set[str], set[str]]:
@@ -400,11 +420,37 @@ def _contents(folder: Path) -> tuple[set[str], set[str]]:
     return files, dirs
 
 
-def _foreign(folder: Path) -> list[str]:
-    """Files of ``folder`` that ipeep did not write (all of them when it has no marker)."""
-    owned = _read_marker(folder) or set()
+def _unchanged(path: Path, digests: frozenset[str]) -> bool:
+    """Whether a file the marker lists still holds what ipeep wrote: a regular file (not a link) whose SHA-256 is
+    one the marker gives (any content, for a marker of an earlier version without digests)."""
+    try:
+        if not stat.S_ISREG(path.lstat().st_mode):
+            return False
+    except OSError:
+        return False
+    return not digests or _digest(path) in digests
+
+
+def _audit(folder: Path) -> tuple[list[str], list[str], dict[str, frozenset[str]]]:
+    """The files of ``folder`` that are not ipeep's (all of them when it has no marker), those of them that ipeep
+    wrote but that were changed since (a subset), and the marker's entries of the files that are ipeep's."""
+    owned = _read_marker(folder) or {}
     files, _ = _contents(folder)
-    return sorted(f for f in files if f != MARKER and f not in owned)
+    foreign, changed, ours = [], [], {}
+    for name in sorted(files - {MARKER}):
+        if name not in owned:
+            foreign.append(name)
+        elif _unchanged(folder / name, owned[name]):
+            ours[name] = owned[name]
+        else:
+            foreign.append(name)
+            changed.append(name)
+    return foreign, changed, ours
+
+
+def _foreign(folder: Path) -> list[str]:
+    """Files of ``folder`` that ipeep did not write, or that were changed since (all of them without a marker)."""
+    return _audit(folder)[0]
 
 
 def _siblings(target: Path, tag: str) -> list[Path]:
@@ -448,8 +494,18 @@ def recover_output_folder(target: str | Path) -> None:
             shutil.rmtree(staging)
 
 
-def _mode(target: Path, force: bool) -> str:
-    """How a folder of outputs goes to ``target``: ``"swap"`` (replaced whole) or ``"add"`` (files added)."""
+def _listed(names: Sequence[str]) -> str:
+    return ", ".join(names[:MAX_LISTED]) + (f" and {len(names) - MAX_LISTED} more" if len(names) > MAX_LISTED else "")
+
+
+def _them(names: Sequence[str]) -> str:
+    return "it" if len(names) == 1 else "them"
+
+
+def _mode(target: Path, force: bool, names: Iterable[str] = ()) -> str:
+    """How a folder of outputs goes to ``target``: ``"swap"`` (replaced whole) or ``"add"`` (files added); refused
+    when the folder holds files that are not ipeep's (without ``force``) or under a name in ``names`` (even with
+    it)."""
     if target.is_symlink() and not target.is_dir():
         raise OutputError("is a symbolic link to something that is not a folder; name a folder", file=str(target))
     if target.exists() and not target.is_dir():
@@ -458,13 +514,27 @@ def _mode(target: Path, force: bool) -> str:
     _check_writable_parent(target / MARKER)
     if not target.exists():
         return "swap"
-    foreign = _foreign(target)
+    foreign, changed, _ = _audit(target)
+    clash = sorted(set(names) & set(foreign))
+    if clash:
+        edited = [n for n in clash if n in changed]
+        other = [n for n in clash if n not in changed]
+        what = "; ".join(([f"{_listed(edited)}, changed since ipeep wrote {_them(edited)}"] if edited else [])
+                         + ([f"{_listed(other)}, which ipeep did not write"] if other else []))
+        raise OutputError(f"holds {what}; ipeep does not overwrite {_them(clash)}, even with --force: move "
+                          f"{_them(clash)} away, or name another folder", file=str(target))
     if foreign:
         if not force:
-            listed = ", ".join(foreign[:MAX_LISTED]) + (f" and {len(foreign) - MAX_LISTED} more"
-                                                        if len(foreign) > MAX_LISTED else "")
-            raise OutputError(f"the folder holds files ipeep did not write ({listed}); name a new or empty folder, "
-                              "or pass --force to write beside them (they are left untouched)", file=str(target))
+            other = [n for n in foreign if n not in changed]
+            if changed:
+                what = f"files changed since ipeep wrote them ({_listed(changed)})" + (
+                    f" and files ipeep did not write ({_listed(other)})" if other else "")
+                raise OutputError(f"the folder holds {what}; move the changed files away, or name a new or empty "
+                                  "folder (--force writes beside files that are not ipeep's, and never over them)",
+                                  file=str(target))
+            raise OutputError(f"the folder holds files ipeep did not write ({_listed(foreign)}); name a new or empty "
+                              "folder, or pass --force to write beside them (they are left untouched)",
+                              file=str(target))
         return "add"
     cwd = Path.cwd().resolve()
     if target.resolve() == cwd or target.resolve() in cwd.parents or os.path.ismount(target):
@@ -475,6 +545,11 @@ def _mode(target: Path, force: bool) -> str:
 def check_output_folder(target: str | Path, *, force: bool = False, names: Iterable[str] = ()) -> None:
     """Refuse, before anything is computed, an output folder ipeep may not write; recover a killed run's leftovers.
 
+    A file ipeep wrote in the folder stays ipeep's while it holds what ipeep wrote (its SHA-256, in the folder's
+    marker); once changed it counts as the user's. A marker written by a version of ipeep before 0.9 lists names
+    only: the files it names count as ipeep's whatever they hold (as those versions had it), until ipeep next
+    writes the folder and records their digests.
+
     Parameters
     ----------
     target : str or Path
@@ -482,22 +557,17 @@ def check_output_folder(target: str | Path, *, force: bool = False, names: Itera
     force : bool
         Accept a folder holding other files; ipeep's files are added beside them.
     names : iterable of str
-        Relative paths ipeep is about to write; forced, any that exists and was not written by ipeep is refused.
+        Relative paths ipeep is about to write; any that exists and is not ipeep's is refused, even forced.
 
     Raises
     ------
     OutputError
-        The path is a file, its folder is not writable, or the folder holds files ipeep did not write (without
-        ``force``, or, with it, under a name ipeep would write).
+        The path is a file, its folder is not writable, or the folder holds files ipeep did not write or that were
+        changed since (without ``force``, or, with it, under a name ipeep would write).
     """
     target = Path(target).absolute()
     recover_output_folder(target)
-    if _mode(target, force) == "add":
-        foreign = set(_foreign(target))
-        clash = sorted(n for n in names if n in foreign)
-        if clash:
-            raise OutputError(f"holds {', '.join(clash[:MAX_LISTED])}, which ipeep did not write and does not "
-                              "overwrite, even with --force; name another folder", file=str(target))
+    _mode(target, force, names)
 
 
 def write_folder_atomic(target: str | Path, files: Mapping[str, bytes], *, force: bool = False) -> Path:
@@ -526,19 +596,27 @@ def write_folder_atomic(target: str | Path, files: Mapping[str, bytes], *, force
     for name in files:
         if name == MARKER or Path(name).is_absolute() or ".." in Path(name).parts:
             raise ValueError(f"not a relative output name: {name!r}")
-    check_output_folder(target, force=force, names=files)
+    recover_output_folder(target)
     try:
-        if _mode(target, force) == "add":
+        if _mode(target, force, files) == "add":
             _add_files(target, files)
         else:
-            _swap_in(target, files)
+            _swap_in(target, files, force)
     except OSError as exc:
         raise _write_error(getattr(exc, "filename", None) or target, exc) from None
     return target
 
 
-def _marker_bytes(names: Iterable[str]) -> bytes:
-    return (json.dumps({"written_by": "ipeep", "files": sorted(names)}, indent=1) + "\n").encode("utf-8")
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _marker_bytes(entries: Mapping[str, Iterable[str]]) -> bytes:
+    """The marker of a folder: the files ipeep wrote there (``files``, as every version of ipeep reads it) and
+    the SHA-256 of each (``sha256``; two digests for a file about to be replaced, its old and its new content)."""
+    digests = {name: sorted(d)[0] if len(set(d)) == 1 else sorted(set(d)) for name, d in sorted(entries.items())}
+    return (json.dumps({"written_by": "ipeep", "files": sorted(entries), "sha256": digests}, indent=1)
+            + "\n").encode("utf-8")
 
 
 def _write_plain(path: Path, data: bytes) -> None:
@@ -549,27 +627,31 @@ def _write_plain(path: Path, data: bytes) -> None:
         os.fsync(fh.fileno())
 
 
-def _swap_in(target: Path, files: Mapping[str, bytes]) -> None:
+def _swap_in(target: Path, files: Mapping[str, bytes], force: bool = False) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}{STAGING_TAG}", dir=target.parent))
     try:
         os.chmod(staging, 0o777 & ~_umask())
-        _write_plain(staging / MARKER, _marker_bytes(files))
+        _write_plain(staging / MARKER, _marker_bytes({name: {_sha256(data)} for name, data in files.items()}))
         for name, data in files.items():
             _write_plain(staging / name, data)
         _fsync_dir(staging)
         if not target.exists():
             os.rename(staging, target)
-        elif not _exchange(staging, target):
-            # no atomic exchange here: two renames; a kill between them leaves the old folder beside the target,
-            # which recover_output_folder restores on the next run
-            old = _old_path(target)
-            if old.exists() or old.is_symlink():
-                raise OutputError(f"{old.name} beside the folder is in the way of the swap and was not written by "
-                                  "ipeep; move it away", file=str(target))
-            os.rename(target, old)
-            os.rename(staging, target)
-            staging = old
+        else:
+            # the old folder is deleted once swapped out: checked again now, in case a file in it was changed
+            # while the new one was written
+            _mode(target, force, files)
+            if not _exchange(staging, target):
+                # no atomic exchange here: two renames; a kill between them leaves the old folder beside the
+                # target, which recover_output_folder restores on the next run
+                old = _old_path(target)
+                if old.exists() or old.is_symlink():
+                    raise OutputError(f"{old.name} beside the folder is in the way of the swap and was not written "
+                                      "by ipeep; move it away", file=str(target))
+                os.rename(target, old)
+                os.rename(staging, target)
+                staging = old
         _fsync_dir(target.parent)
     finally:
         if staging.exists() and staging != target:
@@ -577,15 +659,20 @@ def _swap_in(target: Path, files: Mapping[str, bytes]) -> None:
 
 
 def _add_files(target: Path, files: Mapping[str, bytes]) -> None:
-    earlier = _read_marker(target) or set()
-    present, _ = _contents(target)
-    earlier &= present
-    write_bytes_atomic(target / MARKER, _marker_bytes(earlier | set(files)))
+    """Forced into a folder of other files: add ipeep's files, remove its earlier files that are no longer
+    produced (those still holding what ipeep wrote), touch nothing else."""
+    _, _, earlier = _audit(target)
+    new = {name: {_sha256(data)} for name, data in files.items()}
+    # until every file is written the marker allows each its old content or its new (a kill leaves either)
+    write_bytes_atomic(target / MARKER, _marker_bytes(
+        {name: set(earlier.get(name, ())) | new.get(name, set()) for name in {*earlier, *new}
+         if name in new or earlier[name]}))
     for name, data in files.items():
         write_bytes_atomic(target / name, data)
-    for stale in sorted(earlier - set(files)):
-        (target / stale).unlink(missing_ok=True)
-    write_bytes_atomic(target / MARKER, _marker_bytes(files))
+    for stale in sorted(set(earlier) - set(files)):
+        if _unchanged(target / stale, earlier[stale]):
+            (target / stale).unlink(missing_ok=True)
+    write_bytes_atomic(target / MARKER, _marker_bytes(new))
 
 
 def _fsync_dir(folder: Path) -> None:

@@ -213,7 +213,7 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
             if own:
                 executor.close()
         columns, rows = results_table(plan, cases, journal.records, baseline)
-    write_table(output, columns, rows)
+        write_table(output, columns, rows, journal)
     failed = sum(1 for r in rows if r[-1] is not None)
     return SweepResult(output, journal_path(output), executor.description, len(cases), len(cases) - skipped,
                        skipped, failed, tuple(a.path for a in plan.axes), tuple(plan.outputs), columns, rows)

@@ -34,7 +34,7 @@ AXES = [
 
 def journal_cases(output: Path) -> list[str]:
     lines = journal_path(output).read_text().splitlines()
-    return [json.loads(line)["id"] for line in lines[1:]]
+    return [e["id"] for e in map(json.loads, lines[1:]) if e["type"] == "case"]  # not the table's line
 
 
 def test_chunking():
@@ -116,7 +116,9 @@ def test_torn_journal_recomputes_only_the_torn_case(write_plan, base_dir, monkey
     output = base_dir / "r.csv"
     run_sweep(plan, output, executor=InProcessExecutor(), case_function=fake_run)
     journal = journal_path(output)
-    journal.write_bytes(journal.read_bytes()[:-40])
+    data = journal.read_bytes()  # killed while writing its last case: no table, nor the table's journal line
+    journal.write_bytes(data[:data.rindex(b'{"replaces": ')][:-40])
+    output.unlink()
     calls = base_dir / "calls.txt"
     monkeypatch.setenv(CALLS_ENV, str(calls))
     result = run_sweep(plan, output, executor=InProcessExecutor(), case_function=fake_run)

@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from ipeep.errors import InputError
+from ipeep.errors import InputError, OutputError
 from ipeep.sweep import store
 from ipeep.sweep.store import Journal, check_output, journal_path, write_table
 
@@ -130,3 +130,110 @@ def test_parquet_table_keeps_types_and_writes_mixed_columns_as_text(tmp_path):
     path = write_table(tmp_path / "r.parquet", ["n", "mixed", "flag"], [[1, "a", True], [2.5, 3.0, False]])
     table = pq.read_table(path).to_pydict()
     assert table == {"n": [1.0, 2.5], "mixed": ["a", "3.0"], "flag": [True, False]}
+
+
+# ---- the results table is replaced only if ipeep wrote it and nobody changed it since (audit8 D5) -------------
+
+TABLE_AXES = [{"path": "trainset.vehicle_types.car.empty_mass", "values": ["80 short_ton", "92.5 short_ton"]}]
+
+
+def _sweep(plan, output, **kw):
+    from ipeep.sweep.executors import InProcessExecutor
+    from ipeep.sweep.runner import run_sweep
+    from tests.sweep.fakes import fake_run
+
+    return run_sweep(plan, output, executor=InProcessExecutor(), case_function=fake_run, **kw)
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".parquet"])
+def test_ipeep_replaces_its_own_table_resumed_or_restarted(write_plan, base_dir, suffix):
+    if suffix == ".parquet" and importlib.util.find_spec("pyarrow") is None:
+        pytest.skip("pyarrow is not installed")
+    plan, output = write_plan(TABLE_AXES), base_dir / f"r{suffix}"
+    first = _sweep(plan, output)
+    table = output.read_bytes()
+    assert _sweep(plan, output).skipped == first.total  # resumed: every case from the journal, the table replaced
+    assert _sweep(plan, output, restart=True).computed == first.total  # restarted: every case run again
+    assert output.read_bytes() == table
+    assert store.table_digests(journal_path(output)) == (store.file_digest(output),)
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".parquet"])
+@pytest.mark.parametrize("restart", [False, True])
+def test_a_table_changed_since_ipeep_wrote_it_is_refused_before_any_case_runs(write_plan, base_dir, monkeypatch,
+                                                                               suffix, restart):
+    if suffix == ".parquet" and importlib.util.find_spec("pyarrow") is None:
+        pytest.skip("pyarrow is not installed")
+    from tests.sweep.fakes import CALLS_ENV
+
+    plan, output = write_plan(TABLE_AXES), base_dir / f"r{suffix}"
+    _sweep(plan, output)
+    with output.open("ab") as fh:
+        fh.write(b"my notes\n")
+    edited, journal = output.read_bytes(), journal_path(output).read_bytes()
+    calls = base_dir / "calls.txt"
+    monkeypatch.setenv(CALLS_ENV, str(calls))
+    with pytest.raises(OutputError, match="was not written by ipeep .or was changed since"):
+        check_output(output)
+    with pytest.raises(OutputError, match="changed since") as err:
+        _sweep(plan, output, restart=restart)
+    assert str(output) in str(err.value) and journal_path(output).name in str(err.value)
+    assert output.read_bytes() == edited and journal_path(output).read_bytes() == journal and not calls.exists()
+    output.unlink()  # as the message says: the table is written again from the journal's cases, none run
+    assert _sweep(plan, output).computed == 0 and not calls.exists()
+
+
+def test_a_users_file_at_the_path_of_a_journal_is_refused(write_plan, base_dir):
+    plan, output = write_plan(TABLE_AXES), base_dir / "r.csv"
+    _sweep(plan, output)
+    output.unlink()
+    output.write_text("a,b\n1,2\n")  # the user's own table where the old one was, its journal still beside it
+    with pytest.raises(OutputError, match="was not written by ipeep"):
+        _sweep(plan, output)
+    assert output.read_text() == "a,b\n1,2\n"
+    journal_path(output).unlink()  # no journal at all: refused too
+    with pytest.raises(OutputError, match="was not written by ipeep"):
+        _sweep(plan, output)
+    assert output.read_text() == "a,b\n1,2\n"
+
+
+def test_a_kill_between_the_journal_line_and_the_rename_leaves_a_table_ipeep_replaces(write_plan, base_dir,
+                                                                                      monkeypatch):
+    plan, output = write_plan(TABLE_AXES), base_dir / "r.csv"
+    _sweep(plan, output)
+    old = output.read_bytes()
+    plan = write_plan(TABLE_AXES, outputs=["summary.run_time_s"])  # another table from the same cases
+    with pytest.raises(InputError):  # another fingerprint: the journal is refused
+        _sweep(plan, output)
+
+    def killed(path, data):
+        raise KeyboardInterrupt  # the journal has the new table's line, the old table is still in place
+
+    monkeypatch.setattr(store, "write_bytes_atomic", killed)
+    with pytest.raises(KeyboardInterrupt):
+        _sweep(plan, output, restart=True)
+    assert output.read_bytes() == old and len(store.table_digests(journal_path(output))) == 2
+    monkeypatch.undo()
+    _sweep(plan, output)
+    assert output.read_bytes() != old
+
+
+def test_a_journal_of_an_earlier_version_vouches_for_no_table(write_plan, base_dir):
+    plan, output = write_plan(TABLE_AXES), base_dir / "r.csv"
+    _sweep(plan, output)
+    journal = journal_path(output)
+    journal.write_text("".join(line + "\n" for line in journal.read_text().splitlines()
+                               if json.loads(line)["type"] != "table"))
+    with pytest.raises(OutputError, match="the next run writes it from them"):
+        _sweep(plan, output)
+    output.unlink()
+    assert _sweep(plan, output).computed == 0 and output.exists()
+
+
+def test_write_table_without_a_journal_is_an_output_file_like_csv(tmp_path):
+    path = write_table(tmp_path / "t.csv", ["a"], [[1]])
+    write_table(path, ["a"], [[2]])  # ipeep's own: replaced
+    path.write_text("a\nmine\n")
+    with pytest.raises(OutputError, match="was not written by ipeep"):
+        write_table(path, ["a"], [[3]])
+    assert path.read_text() == "a\nmine\n"

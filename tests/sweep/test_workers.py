@@ -176,7 +176,7 @@ def test_the_other_chunks_run_beside_the_baseline_and_are_journaled_after_it(wri
     baseline_end = result.rows[0][ended]
     assert min(r[started] for r in result.rows[1:]) < baseline_end  # a case started while the baseline ran
     assert baseline_end < result.rows[0][started] + 10.0
-    records = [json.loads(line) for line in result.journal.read_text().splitlines()[1:]]
+    records = [e for e in map(json.loads, result.journal.read_text().splitlines()[1:]) if e["type"] == "case"]
     assert [r["id"] for r in records][0] == result.rows[0][0]
 
 
