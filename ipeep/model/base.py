@@ -39,6 +39,29 @@ SpeedForceTable = list[tuple[Speed, Force]]
 """A curve of force [N] against speed [m/s], as ``[["0 mph", "60000 lbf"], ["40 mph", "45000 lbf"], ...]``."""
 
 
+AMBIENT_RANGE_K = (173.15, 343.15)
+"""Ambient temperatures an input may state [K] (a corridor's climate, a train's rating): -100 to +70 degC, around
+the records of the Earth's surface (-89.2 degC at Vostok, 1983; +56.7 degC at Death Valley, 1913; World
+Meteorological Organization archive)."""
+
+
+def check_temperatures(low: float | None, high: float | None, low_name: str, high_name: str) -> None:
+    """Refuse a temperature [K] outside :data:`AMBIENT_RANGE_K`, or a lowest above a highest (either may be None).
+
+    Raises
+    ------
+    InputError
+        Naming the field (``low_name`` or ``high_name``).
+    """
+    for name, value in ((low_name, low), (high_name, high)):
+        if value is not None and not AMBIENT_RANGE_K[0] <= value <= AMBIENT_RANGE_K[1]:
+            raise InputError(f"{value - 273.15:g} degC is not an ambient temperature (it must lie within "
+                             f"{AMBIENT_RANGE_K[0] - 273.15:g} to {AMBIENT_RANGE_K[1] - 273.15:g} degC)", field=name)
+    if low is not None and high is not None and low > high:
+        raise InputError(f"{low_name} ({low - 273.15:g} degC) lies above {high_name} ({high - 273.15:g} degC)",
+                         field=low_name)
+
+
 def check_increasing(values: list[float], what: str, *, strict: bool = True) -> None:
     """Raise a clear error unless ``values`` increase (strictly, by default)."""
     for i in range(1, len(values)):

@@ -11,7 +11,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import MAX_COUNT, Spec
+from ipeep.model.base import MAX_COUNT, Spec, check_temperatures
 from ipeep.model.criteria import Generation, NoiseLimit
 from ipeep.units import (
     CHORD_FT,
@@ -34,9 +34,6 @@ from ipeep.units import (
     radius_to_degree_of_curve,
 )
 
-AMBIENT_RANGE_K = (173.15, 343.15)
-"""Ambient temperatures a corridor may state [K]: -100 to +70 degC, around the records of the Earth's surface
-(-89.2 degC at Vostok, 1983; +56.7 degC at Death Valley, 1913; World Meteorological Organization archive)."""
 HALF_CHORD_M = 0.5 * CHORD_FT * FOOT_M
 """Half the 100-ft chord [m]: the degree-of-curve definition needs a radius above it (and a degree below 180)."""
 
@@ -254,15 +251,7 @@ class Corridor(Spec):
                 raise InputError(f"superelevation {curve.superelevation / INCH_M:.2f} in is not less than the "
                                  f"corridor's effective_gauge {self.effective_gauge / INCH_M:.2f} in",
                                  field=f"curves.{i}.superelevation")
-        low, high = self.min_temperature, self.max_temperature
-        for name, value in (("min_temperature", low), ("max_temperature", high)):
-            if value is not None and not AMBIENT_RANGE_K[0] <= value <= AMBIENT_RANGE_K[1]:
-                raise InputError(f"{value - 273.15:g} degC is not an ambient temperature (it must lie within "
-                                 f"{AMBIENT_RANGE_K[0] - 273.15:g} to {AMBIENT_RANGE_K[1] - 273.15:g} degC)",
-                                 field=name)
-        if low is not None and high is not None and low > high:
-            raise InputError(f"min_temperature ({low - 273.15:g} degC) lies above max_temperature "
-                             f"({high - 273.15:g} degC)", field="min_temperature")
+        check_temperatures(self.min_temperature, self.max_temperature, "min_temperature", "max_temperature")
         return self
 
     @property

@@ -46,7 +46,7 @@ class PrimarySuspension(Spec):
         None, description="a_k1, a_k2 (C): half the lateral distance between primary longitudinal springs; "
                           "defaults to the vertical spring half spacing")
     lateral_stiffness_height: Length = Field(
-        description="d_1 (B) / d_k1, d_k2 (C): height of the primary lateral stiffness (about the axle centre)")
+        gt=0, description="d_1 (B) / d_k1, d_k2 (C): height of the primary lateral stiffness (about the axle centre)")
     lateral_stiffness_offset: Length = Field(
         "0 m", description="b_k4, b_k5 (C): longitudinal offset of the primary lateral stiffness from the axle, "
                            "positive forward")
@@ -70,7 +70,7 @@ class SecondarySuspension(Spec):
     vertical_spring_half_spacing: Length = Field(
         description="a_2: half the lateral distance between the secondary vertical springs")
     lateral_stiffness_height: Length = Field(
-        description="d_3 (B) / d_1 (C): height of the secondary lateral stiffness above top of rail")
+        gt=0, description="d_3 (B) / d_1 (C): height of the secondary lateral stiffness above top of rail")
     vertical_spring_height: Length | None = Field(
         None, gt=0, description="height of the secondary vertical springs (D roll coupling); default the "
                                 "secondary lateral stiffness height")

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import Count, Spec, SpeedForceTable, check_increasing, check_table
+from ipeep.model.base import Count, Spec, SpeedForceTable, check_increasing, check_table, check_temperatures
 from ipeep.model.base import Efficiency as EfficiencyValue
 from ipeep.model.criteria import MaintenanceSupport
 from ipeep.model.vehicle import DevelopmentStatus, Vehicle, VehicleType
@@ -239,6 +239,10 @@ class TurnaroundType(StrEnum):
 
 MAX_VEHICLES = 500
 """Most vehicles in a trainset (the longest passenger trains run about 40 cars)."""
+MAX_PERMITTED_UNBALANCE_M = 0.3048
+"""Most unbalance a trainset may be permitted [m]: 12 in, twice the report's 6 in for active suspensions (British
+Rail allowed the APT about 9 in); a curve's superelevation plus the unbalance must also stay within the corridor's
+effective gauge (appendix B)."""
 
 
 class ConsistEntry(Spec):
@@ -271,7 +275,8 @@ class Trainset(Spec):
         None, description="highest ambient temperature the train is rated for (sec. 2.2 j)")
     delivery_time: Time | None = Field(None, gt=0, description="order to first trainset in service (sec. 2.1)")
     tilt_permitted_unbalance: SmallLength | None = Field(
-        None, description="unbalance the operator permits this train (default: 3 in passive, 6 in active)")
+        None, ge=0, le=MAX_PERMITTED_UNBALANCE_M,
+        description="unbalance the operator permits this train (default: 3 in passive, 6 in active; at most 12 in)")
     support: MaintenanceSupport | None = Field(
         None, description="support equipment, metric standards, spares lead time (sec. 2.1 Cost d-e, 2.8)")
     attributes: dict[str, str | Annotated[int, Field(ge=-10**12, le=10**12)]
@@ -290,6 +295,8 @@ class Trainset(Spec):
             raise InputError(f"the consist has {total:,} vehicles, more than {MAX_VEHICLES}", field="consist")
         if not any(v.powered for v in self.vehicles):
             raise InputError("no vehicle of the consist has powered axles")
+        check_temperatures(self.min_operating_temperature, self.max_operating_temperature,
+                           "min_operating_temperature", "max_operating_temperature")
         return self
 
     @property

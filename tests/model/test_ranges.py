@@ -116,6 +116,32 @@ def test_absurd_values_are_refused_naming_the_field(trainset_doc, path, value, m
     assert err.value.problems[0].field == ".".join(map(str, path))
 
 
+@pytest.mark.parametrize(("path", "value", "message"), [
+    (("tilt_permitted_unbalance",), "-3 in", "greater than or equal to 0"),
+    (("tilt_permitted_unbalance",), "100 in", "less than or equal to 0.3048"),
+    (("max_operating_temperature",), "-100 degF", "min_operating_temperature .* lies above max_operating"),
+    (("min_operating_temperature",), "150 degF", "lies above max_operating_temperature"),
+    (("max_operating_temperature",), "5000 degF", "not an ambient temperature"),
+    (("vehicle_types", "metroliner", "suspension", "primary", "lateral_stiffness_height"), "0 in", "greater than 0"),
+    (("vehicle_types", "metroliner", "suspension", "secondary", "lateral_stiffness_height"), "-36 in",
+     "greater than 0"),
+    (("vehicle_types", "metroliner", "strength", "buff_load"), "-2000 kN", "greater than 0"),
+])
+def test_values_the_models_refuse_later_are_refused_by_the_schema(path, value, message):
+    # each passed validate and failed a command later, naming an internal parameter or another file (audit8)
+    doc = load_document(bundled("trainsets/metroliner.yaml"))
+    doc["min_operating_temperature"], doc["max_operating_temperature"] = "-13 degF", "104 degF"
+    doc["vehicle_types"]["metroliner"].setdefault("strength", {})
+    target = doc
+    for key in path[:-1]:
+        target = target[key]
+    target[path[-1]] = value
+    with pytest.raises(InputError, match=message) as err:
+        parse(doc, file="t.yaml")
+    field = err.value.problems[0].field
+    assert field == ".".join(path) or field == "min_operating_temperature", field
+
+
 def test_a_stiffness_of_1e308_is_refused():
     doc = load_document(bundled("trainsets/metroliner.yaml"))
     car = next(v for v in doc["vehicle_types"].values() if "suspension" in v)
