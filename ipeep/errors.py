@@ -82,7 +82,16 @@ class InputError(ValueError):
 
 
 class ConvergenceError(InputError):
-    """A bounded iteration did not converge; the inputs describe a case the model cannot settle."""
+    """A bounded iteration did not converge; the inputs describe a case the model cannot settle.
+
+    ``unsettled`` is the index of the first element of a batched iteration that did not settle (empty when not
+    known), so that the caller can name the input it came from.
+    """
+
+    def __init__(self, problems: str | Problem | list[Problem], *, field: str = "", file: str = "",
+                 unsettled: tuple[int, ...] = ()):
+        super().__init__(problems, field=field, file=file)
+        self.unsettled = unsettled
 
 
 class OutputError(InputError):

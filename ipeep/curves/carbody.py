@@ -233,16 +233,21 @@ def _iterate(step: Callable[[Array], Array], q0: Array, state: _CurveState, tol:
         raise InputError(f"speed tolerance must be positive (got {tol!r} m/s)", field="tol_m_per_s")
     q = q0
     speed = state.speed(q)
+    change = np.full(np.shape(speed), np.inf)
     for _ in range(max_iter):
         q_new = step(q)
         speed_new = state.speed(q_new)
-        if np.all(np.abs(speed_new - speed) <= tol):
+        change = np.abs(speed_new - speed)
+        if np.all(change <= tol):
             return q_new
         q, speed = q_new, speed_new
-    worst = float(np.max(np.abs(speed_new - speed)))
-    raise ConvergenceError(f"{what}: speeds still change by {worst / MPH_M_PER_S:.2f} mph after {max_iter} "
-                           f"iterations (tolerance {tol / MPH_M_PER_S:.2f} mph); check the suspension data "
-                           "(a very soft roll suspension or a tilt roll centre below the rails)")
+    unsettled = ~(change <= tol)
+    finite = np.isfinite(change) & unsettled
+    how = (f"speeds still change by {float(np.max(change[unsettled])) / MPH_M_PER_S:.2f} mph"
+           if finite.sum() == unsettled.sum() else "speeds are not finite")
+    raise ConvergenceError(f"{what}: {how} after {max_iter} iterations (tolerance {tol / MPH_M_PER_S:.2f} mph); "
+                           "check the suspension data (a very soft roll suspension or a tilt roll centre below "
+                           "the rails)", unsettled=tuple(int(i) for i in np.argwhere(unsettled)[0]))
 
 
 def _result(values: Array, *inputs: ArrayLike) -> Array | float:

@@ -34,7 +34,7 @@ from ipeep.curves.vehicle import (
     load_vector_limit,
     stack_vehicles,
 )
-from ipeep.errors import InputError
+from ipeep.errors import ConvergenceError, InputError
 from ipeep.model.corridor import Corridor, Curve
 from ipeep.model.trainset import Trainset
 from ipeep.model.vehicle import Vehicle
@@ -331,9 +331,12 @@ def _table(trainsets_or_vehicles: Trainset | Vehicle | Sequence[Trainset | Vehic
             vehicles = tuple(curve_vehicle_from_model(members[i][1], members[i][2], load_factor=load_factor)
                              for i in with_susp)
             geometry = (tuple(radius.tolist()), tuple(cant.tolist()), gauge, tol_m_per_s, series)
-            one_third[with_susp] = _vehicle_speeds("one-third rule", vehicles, *geometry, limit_m)
-            if complete or include_passenger:
-                passenger[with_susp] = _vehicle_speeds("passenger acceleration", vehicles, *geometry, g_max)
+            try:
+                one_third[with_susp] = _vehicle_speeds("one-third rule", vehicles, *geometry, limit_m)
+                if complete or include_passenger:
+                    passenger[with_susp] = _vehicle_speeds("passenger acceleration", vehicles, *geometry, g_max)
+            except ConvergenceError as exc:
+                raise _unsettled(exc, [members[i] for i in with_susp], curves) from None
     else:
         u_speeds, permitted = np.zeros((len(UNBALANCES_M), 0)), np.zeros((nv, 0))
     candidates = np.stack([
@@ -356,6 +359,20 @@ def _table(trainsets_or_vehicles: Trainset | Vehicle | Sequence[Trainset | Vehic
 
 VEHICLE_SPEEDS_KEPT = 64
 """Sets of one-third-rule or passenger-acceleration speeds :func:`_vehicle_speeds` keeps (the most recent)."""
+
+
+def _unsettled(exc: ConvergenceError, members: list[tuple[TableVehicle, Vehicle, Trainset | None]],
+               curves: tuple[Curve, ...]) -> ConvergenceError:
+    """``exc`` of the batched iteration over ``[vehicle, curve]``, naming the vehicle and curve that did not settle
+    and, for a trainset's vehicle, the field of its suspension (the data at fault, not the corridor's)."""
+    if len(exc.unsettled) != 2:
+        return exc
+    row, column = exc.unsettled
+    table_vehicle, vehicle, trainset = members[row]
+    key = next((k for k, v in trainset.vehicle_types.items() if v is vehicle), None) if trainset else None
+    where = f"{table_vehicle.label} in curve {curve_label(curves[column], column)}"
+    field = "" if key is None else f"vehicle_types.{key}.suspension"
+    return ConvergenceError(f"{where}: {exc.problems[0].message}", field=field, unsettled=exc.unsettled)
 
 
 @lru_cache(maxsize=VEHICLE_SPEEDS_KEPT)

@@ -132,3 +132,20 @@ def test_bad_curves_exit_2(files, tmp_path, change):
     result = CliRunner().invoke(app, ["curve-speeds", str(files["passive.yaml"]), str(path)])
     assert result.exit_code == 2, result.output
     assert ("radius" in result.output) or ("superelevation" in result.output)
+
+
+def test_an_unsettled_roll_iteration_names_the_vehicle_its_suspension_field_and_the_real_change(tmp_path):
+    # springs 2 mm apart: the carbody roll iteration of appendix B does not settle; the fault is in the train's
+    # suspension (its file and field), not in the corridor, and the message gives the change left (not 0.00 mph)
+    from ipeep.data import bundled_files
+
+    doc = yaml.safe_load(bundled_files()["trainsets/metroliner.yaml"].read_text())
+    doc["vehicle_types"]["metroliner"]["suspension"]["primary"]["vertical_spring_half_spacing"] = "0.001 m"
+    train = tmp_path / "soft.yaml"
+    train.write_text(yaml.safe_dump(doc, sort_keys=False))
+    res = CliRunner().invoke(app, ["curve-speeds", str(train), "nec-washington-new-york"])
+    said = " ".join(res.output.split())
+    assert res.exit_code == 2, said
+    assert f"{train}: vehicle_types.metroliner.suspension: " in said and "Metroliner powered coach in curve" in said
+    change = float(said.split("speeds still change by ")[1].split(" mph")[0])
+    assert change > 0.5, said  # more than the tolerance, or the iteration would have stopped
