@@ -22,7 +22,7 @@ import numpy as np
 from ipeep.arguments import trainset_fields
 from ipeep.errors import InputError, Problem
 from ipeep.io.study import LoadedStudy
-from ipeep.model import RatingBasis, Trainset, Vehicle
+from ipeep.model import Corridor, RatingBasis, Trainset, Vehicle
 from ipeep.model.study import RatingConversion
 from ipeep.review.chapter2 import step_chapter2, step_revenue
 from ipeep.review.record import Review, ReviewContext, TrainReview, running_speed_in
@@ -497,13 +497,17 @@ def run_step(train: TrainReview, label: str, step: Step, ctx: ReviewContext) -> 
 
 def _file_of(ctx: ReviewContext, train: TrainReview, field: str) -> str:
     """The file a step's problem is in, by its field: the study's (``economics...``), the train's (one of its own
-    fields, :func:`ipeep.arguments.trainset_fields`: ``vehicle_types...``, ``propulsion...``), else none."""
+    fields, :func:`ipeep.arguments.trainset_fields`: ``vehicle_types...``, ``propulsion...``), the corridor's (one
+    of a corridor's own: ``service...``, ``curves...``), else none."""
     loaded = ctx.loaded
-    if field.startswith("economics"):
+    root = field.split(".")[0]
+    if root == "economics":
         return str(loaded.path)
-    if field.split(".")[0] in trainset_fields():
+    if root in trainset_fields():
         roles = [("baseline", loaded.baseline), *((f"candidates.{i}", t) for i, t in enumerate(loaded.candidates))]
         return next((str(loaded.files.get(k, "")) for k, t in roles if t is train.original), "")
+    if root in Corridor.model_fields and root not in Trainset.model_fields:
+        return str(loaded.files.get("corridor", ""))
     return ""
 
 

@@ -163,6 +163,22 @@ def test_a_problem_found_while_reviewing_names_the_trains_file(tmp_path):
     assert "attributes.exterior_noise_dba_100ft" in said and candidate.name in said, said
 
 
+def test_a_problem_in_a_corridor_field_found_while_reviewing_names_the_corridors_file(tmp_path):
+    # a published schedule time shorter than a candidate's time saving: the cost step (sec. 2.4) refuses it,
+    # and the problem is in the corridor's file
+    src = bundled_files()["studies/la-san-diego.yaml"].parent.parent
+    shutil.copytree(src, tmp_path / "data")
+    study = tmp_path / "data" / "studies" / "la-san-diego.yaml"
+    corridor = tmp_path / "data" / yaml.safe_load(study.read_text())["corridor"].replace("../", "")
+    text, n = re.subn(r"(?m)^  schedule_time: .*$", "  schedule_time: 1 min", corridor.read_text())
+    assert n == 1
+    corridor.write_text(text)
+    result = runner.invoke(app, ["review", str(study), "-o", str(tmp_path / "rep")])
+    assert result.exit_code == 2, result.output
+    said = " ".join(result.output.split())
+    assert f"{corridor.name}: service.schedule_time: " in said and "time saving" in said, said
+
+
 def test_findings_name_each_candidate_and_follow_the_verdicts(reviewed):
     _, review, doc = reviewed
     assert len(doc.findings) == len(review.candidates)
