@@ -126,11 +126,6 @@ def curving(
         write_json_atomic(json_path, out)
 
 
-def _overturns(assessment) -> bool:
-    """Whether a wheel is unloaded (vertical load <= 0): its L/V, and so the criteria, have no finite value."""
-    return not all(math.isfinite(c.value) and math.isfinite(c.margin) for c in assessment.criteria)
-
-
 def _assess_all(vehicles, trainset, corridor, curve, e, v_given, rail, ties, wind, buff_n, load_factor, units,
                 trailing, sweep, plot) -> dict:
     """Assess each vehicle (one curve, or every curve of the route) and print the tables; the JSON data."""
@@ -173,7 +168,7 @@ def _assess_one(vehicle, trainset, corridor, curve, e, v_given, rail, ties, wind
         radius = _curve_radius(curve)
         a = assess_curving(vehicle, radius, e, v_given, rail=rail, ties=ties, wind=wind, buff_force_n=buff_n,
                            load_factor=load_factor)
-        if _overturns(a):
+        if a.wheel_unloaded:
             raise InputError(f"{vehicle.name} overturns at {display(v_given, 'speed', units)} on this curve: a "
                              f"wheel is unloaded (vertical load <= 0), so its L/V has no finite value; check "
                              f"--speed, --superelevation, --buff and suspension.carbody_cg_height", field="--speed")
@@ -241,7 +236,7 @@ def _route_rows(vehicle, trainset, corridor, v_given, rail, ties, wind, buff_n, 
         except InputError as exc:  # a problem of this curve's: name it
             raise InputError([Problem(f"{name}: {p.message}", f"curves.{k}", p.file) if not p.field.startswith("--")
                               else p for p in exc.problems]) from None
-        if _overturns(a):
+        if a.wheel_unloaded:
             raise InputError(f"{vehicle.name} overturns in {name} at {display(v, 'speed', units)} ({source}): a "
                              f"wheel is unloaded (vertical load <= 0), so its L/V has no finite value; check the "
                              f"curve's data, --buff and suspension.carbody_cg_height", field=f"curves.{k}")

@@ -177,6 +177,12 @@ class SafetyAssessment:
     def verdict(self) -> str:
         return "safe" if self.safe else "unsafe"
 
+    @property
+    def wheel_unloaded(self) -> bool:
+        """Whether a wheel or a truck side carries no vertical load (the vehicle overturns): its L/V, and so the
+        criteria's values and margins, are infinite."""
+        return not all(math.isfinite(c.value) and math.isfinite(c.margin) for c in self.criteria)
+
     def to_frame(self) -> Any:
         """The criteria as a pandas DataFrame indexed by name (:func:`ipeep.frames.safety_frame`)."""
         from ipeep.frames import safety_frame

@@ -26,6 +26,7 @@ from ipeep.model import Corridor, RatingBasis, Trainset, Vehicle
 from ipeep.model.study import RatingConversion
 from ipeep.review.chapter2 import step_chapter2, step_revenue
 from ipeep.review.record import Review, ReviewContext, TrainReview, running_speed_in
+from ipeep.units import display
 
 CRITICAL_CURVES = 5
 """How many curves (highest unbalance actually run) get the full curving-safety analysis."""
@@ -306,6 +307,13 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     assessed = []
     for (unbalance, i, curve, speed), (j, result) in zip(critical, governing, strict=True):
         vehicle = vehicles[j]
+        if result.wheel_unloaded:  # the curve speed of appendix B and the truck model of appendix C disagree
+            key = next((k for k, v in train.reviewed.vehicle_types.items() if v is vehicle), vehicle.name)
+            raise InputError(f"{vehicle.name} overturns in {curve.name or f'curve {i + 1}'} at "
+                             f"{display(speed, 'speed', 'us')} ({display(speed, 'speed', 'si')}), the speed it "
+                             "runs the curve at: a wheel is unloaded (vertical load <= 0), so its L/V "
+                             "has no finite value; check the vehicle's suspension and centre of gravity",
+                             field=f"vehicle_types.{key}.suspension")
         assessed.append({"curve_index": i, "curve_name": curve.name or f"curve {i + 1}", "vehicle": vehicle.name,
                          "start_m": curve.start, "radius_m": curve.radius_m,
                          "superelevation_m": curve.superelevation, "speed_m_per_s": speed,

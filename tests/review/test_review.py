@@ -179,6 +179,26 @@ def test_a_problem_in_a_corridor_field_found_while_reviewing_names_the_corridors
     assert f"{corridor.name}: service.schedule_time: " in said and "time saving" in said, said
 
 
+def test_a_vehicle_that_overturns_at_its_curve_speed_is_refused_naming_its_suspension(tmp_path):
+    # a near-zero secondary lateral stiffness unloads a wheel of the RTL power car at the appendix-B curve speed:
+    # its L/V is infinite, which neither the matrix nor report.json can hold; refused before any output
+    src = bundled_files()["studies/la-san-diego.yaml"].parent.parent
+    shutil.copytree(src, tmp_path / "data")
+    train = tmp_path / "data" / "trainsets" / "turboliner-rtl.yaml"
+    doc = yaml.safe_load(train.read_text())
+    doc["vehicle_types"]["power_car"]["suspension"]["secondary"]["lateral_stiffness"] = "630 N/m"
+    train.write_text(yaml.safe_dump(doc, sort_keys=False))
+    study = tmp_path / "data" / "studies" / "la-san-diego.yaml"
+    study.write_text(yaml.safe_dump(dict(yaml.safe_load(study.read_text()),
+                                         candidates=["../trainsets/turboliner-rtl.yaml"])))
+    out = tmp_path / "rep"
+    result = runner.invoke(app, ["review", str(study), "-o", str(out), "--json", str(tmp_path / "r.json")])
+    said = " ".join(result.output.split())
+    assert result.exit_code == 2, said
+    assert f"{train.name}: vehicle_types.power_car.suspension: " in said and "overturns in" in said, said
+    assert not out.exists() and not (tmp_path / "r.json").exists()
+
+
 def test_findings_name_each_candidate_and_follow_the_verdicts(reviewed):
     _, review, doc = reviewed
     assert len(doc.findings) == len(review.candidates)
