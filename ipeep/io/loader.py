@@ -22,7 +22,11 @@ from ipeep.errors import InputError, Problem, item_labels
 
 MAX_FILE_BYTES = 50_000_000
 MAX_YAML_NODES = 1_000_000
-"""Most nodes a YAML document may expand to through its aliases (a "billion laughs" document is refused)."""
+"""Most nodes a YAML document may hold, or expand to through its aliases (a "billion laughs" document is
+refused): the largest bundled corridor holds about 20,000."""
+MAX_TOML_CHARACTERS = 5_000_000
+"""Longest TOML document read [characters]: Python's TOML parser reads about half a megabyte a second here (a
+20 MB list took 40 s), so the 50 MB file limit alone would not bound the time."""
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 """PyYAML's safe loader, in its C (libyaml) form where available: ten times faster, same documents."""
 _CHUNK = 1 << 20
@@ -195,7 +199,26 @@ def _expanded_size(node: yaml.Node, memo: dict[int, int]) -> int:
     return memo[key]
 
 
+_NODE_EVENTS = (yaml.ScalarEvent, yaml.SequenceStartEvent, yaml.MappingStartEvent, yaml.AliasEvent)
+
+
+def _holds_more_nodes(text: str, limit: int) -> bool:
+    """Whether a YAML text holds more than ``limit`` nodes (each alias counted once), from its parse events,
+    stopping at the limit: bounded in time and memory whatever the text's size, where composing it is not."""
+    count = 0
+    for event in yaml.parse(text, Loader=_SAFE_LOADER):
+        if isinstance(event, _NODE_EVENTS):
+            count += 1
+            if count > limit:
+                return True
+    return False
+
+
 def _load_yaml(text: str) -> Any:
+    # a node takes a character of text at least ("{a,b}" holds four): a shorter text cannot hold too many
+    if len(text) > MAX_YAML_NODES and _holds_more_nodes(text, MAX_YAML_NODES):
+        raise _Refused(f"the document holds more than {MAX_YAML_NODES:,} values, more than ipeep reads from one "
+                       "file")
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
@@ -229,6 +252,9 @@ def parse_text(text: str, suffix: str, name: str = "") -> dict[str, Any]:
         if suffix == ".json":
             data = json.loads(text, object_pairs_hook=_json_pairs)
         elif suffix == ".toml":
+            if len(text) > MAX_TOML_CHARACTERS:
+                raise InputError(f"a TOML document of {len(text):,} characters is longer than the "
+                                 f"{MAX_TOML_CHARACTERS:,} ipeep reads; write it as YAML or JSON", file=name)
             data = tomllib.loads(text)
         else:
             data = _load_yaml(text)

@@ -62,6 +62,26 @@ def test_an_alias_bomb_is_refused_quickly():
     assert time.perf_counter() - start < 1.0
 
 
+def test_a_document_of_too_many_values_is_refused_from_its_parse_events(monkeypatch):
+    # composing a 20 MB flat list took 53 s and 3.7 GB before the count refused it; the events stop at the limit
+    import ipeep.io.loader as loader
+
+    monkeypatch.setattr(loader, "MAX_YAML_NODES", 1000)
+    composed = []
+    monkeypatch.setattr(loader._Loader, "get_single_node", lambda self: composed.append(1))
+    flat = "kind: trainset\nx: [" + "1," * 5000 + "1]\n"
+    with pytest.raises(InputError, match="holds more than 1,000 values"):
+        parse_text(flat, ".yaml", "f.yaml")
+    assert composed == []  # refused before the document was composed
+    monkeypatch.undo()
+    monkeypatch.setattr(loader, "MAX_YAML_NODES", 1000)
+    long_text = "kind: trainset\nnote: " + "x" * 5000 + "\nx: [" + "1," * 900 + "1]\n"  # long, few values
+    assert len(parse_text(long_text, ".yaml", "f.yaml")["x"]) == 901
+    monkeypatch.setattr(loader, "MAX_TOML_CHARACTERS", 100)
+    with pytest.raises(InputError, match="TOML document of 1,028 characters is longer than the 100"):
+        parse_text('kind = "trainset"\nnote = "' + "x" * 1000 + '"\n', ".toml", "f.toml")
+
+
 def test_fifo_and_devices_are_refused_without_reading(tmp_path):
     fifo = tmp_path / "t.yaml"
     os.mkfifo(fifo)
