@@ -22,10 +22,11 @@ import numpy as np
 from ipeep.arguments import trainset_fields
 from ipeep.errors import InputError, Problem
 from ipeep.io.study import LoadedStudy
-from ipeep.model import RatingBasis, Trainset, Vehicle
+from ipeep.model import Corridor, RatingBasis, Trainset, Vehicle
 from ipeep.model.study import RatingConversion
 from ipeep.review.chapter2 import step_chapter2, step_revenue
 from ipeep.review.record import Review, ReviewContext, TrainReview, running_speed_in
+from ipeep.units import display
 
 CRITICAL_CURVES = 5
 """How many curves (highest unbalance actually run) get the full curving-safety analysis."""
@@ -306,6 +307,13 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     assessed = []
     for (unbalance, i, curve, speed), (j, result) in zip(critical, governing, strict=True):
         vehicle = vehicles[j]
+        if result.wheel_unloaded:  # the curve speed of appendix B and the truck model of appendix C disagree
+            key = next((k for k, v in train.reviewed.vehicle_types.items() if v is vehicle), vehicle.name)
+            raise InputError(f"{vehicle.name} overturns in {curve.name or f'curve {i + 1}'} at "
+                             f"{display(speed, 'speed', 'us')} ({display(speed, 'speed', 'si')}), the speed it "
+                             "runs the curve at: a wheel is unloaded (vertical load <= 0), so its L/V "
+                             "has no finite value; check the vehicle's suspension and centre of gravity",
+                             field=f"vehicle_types.{key}.suspension")
         assessed.append({"curve_index": i, "curve_name": curve.name or f"curve {i + 1}", "vehicle": vehicle.name,
                          "start_m": curve.start, "radius_m": curve.radius_m,
                          "superelevation_m": curve.superelevation, "speed_m_per_s": speed,
@@ -497,13 +505,17 @@ def run_step(train: TrainReview, label: str, step: Step, ctx: ReviewContext) -> 
 
 def _file_of(ctx: ReviewContext, train: TrainReview, field: str) -> str:
     """The file a step's problem is in, by its field: the study's (``economics...``), the train's (one of its own
-    fields, :func:`ipeep.arguments.trainset_fields`: ``vehicle_types...``, ``propulsion...``), else none."""
+    fields, :func:`ipeep.arguments.trainset_fields`: ``vehicle_types...``, ``propulsion...``), the corridor's (one
+    of a corridor's own: ``service...``, ``curves...``), else none."""
     loaded = ctx.loaded
-    if field.startswith("economics"):
+    root = field.split(".")[0]
+    if root == "economics":
         return str(loaded.path)
-    if field.split(".")[0] in trainset_fields():
+    if root in trainset_fields():
         roles = [("baseline", loaded.baseline), *((f"candidates.{i}", t) for i, t in enumerate(loaded.candidates))]
         return next((str(loaded.files.get(k, "")) for k, t in roles if t is train.original), "")
+    if root in Corridor.model_fields and root not in Trainset.model_fields:
+        return str(loaded.files.get("corridor", ""))
     return ""
 
 
