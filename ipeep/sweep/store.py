@@ -36,7 +36,7 @@ MAX_HEADER_BYTES = 4096
 _HEADER_START = b'{"fingerprint": '
 """How a header line begins (:func:`_json_line` sorts the keys)."""
 FORMATS = (".csv", ".parquet")
-TAIL_BYTES = 1 << 16
+TAIL_BYTES = 4096
 """Bytes at the end of a journal searched for its last table line before the whole journal is read (the line is
 the last one but for the cases of a resumed run interrupted since)."""
 _TABLE_START = b'{"replaces": '
@@ -61,7 +61,7 @@ def check_output(output: str | Path) -> None:
     check_output_file(journal)
     _check_format(output)
     if Path(output).exists():
-        check_table(output, table_digests(journal) if journal.is_file() else ())
+        check_table(output, table_digests(journal))
 
 
 def _check_format(output: str | Path) -> None:
@@ -78,15 +78,27 @@ def table_digests(journal: str | Path) -> tuple[str, ...]:
     """The SHA-256 digests of a results table that a journal vouches for (:func:`_last_table`); none for a
     journal of an earlier version of ipeep, or one that cannot be read."""
     try:
-        with open(journal, "rb") as fh:
-            size = fh.seek(0, os.SEEK_END)
-            fh.seek(max(0, size - TAIL_BYTES))
-            digests = _last_table(fh.read())
-            if not digests and size > TAIL_BYTES:
-                fh.seek(0)
-                digests = _last_table(fh.read())
+        fd = os.open(journal, os.O_RDONLY)
     except OSError:
         return ()
+    try:
+        size = os.fstat(fd).st_size
+        digests = _last_table(os.pread(fd, TAIL_BYTES, max(0, size - TAIL_BYTES)))
+        return digests if digests or size <= TAIL_BYTES else _last_table(os.pread(fd, size, 0))
+    except OSError:
+        return ()
+    finally:
+        os.close(fd)
+
+
+def _table_in(fh: Any) -> tuple[str, ...]:
+    """:func:`_last_table` of an open journal: its last :data:`TAIL_BYTES` searched first, then all of it."""
+    size = fh.seek(0, os.SEEK_END)
+    fh.seek(max(0, size - TAIL_BYTES))
+    digests = _last_table(fh.read())
+    if not digests and size > TAIL_BYTES:
+        fh.seek(0)
+        digests = _last_table(fh.read())
     return digests
 
 
@@ -116,11 +128,11 @@ def check_table(output: str | Path, digests: Sequence[str]) -> str | None:
     OutputError
         Naming the table, and how to have it written again.
     """
-    if not Path(output).exists():
-        return None
     digest = file_digest(output)
     if digest is not None and digest in digests:
         return digest
+    if digest is None and not Path(output).exists():
+        return None
     journal = journal_path(output)
     kept = (f" (the cases in its journal {journal.name} are kept: with the table removed, the next run writes it "
             "from them)") if journal.is_file() else ""
@@ -154,9 +166,8 @@ class Journal:
             self._lock()
             if restart:
                 self._fh.seek(0)
-                data = self._fh.read()
-                self._check_header(data[:data.find(b"\n") + 1] if b"\n" in data else data)
-                kept = _last_table(data)
+                self._check_header(self._fh.readline(MAX_HEADER_BYTES))
+                kept = _table_in(self._fh)
                 self._fh.truncate(0)
                 self._read()
                 if kept:  # the table written from the discarded cases is still ipeep's, to be replaced
