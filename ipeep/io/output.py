@@ -472,10 +472,18 @@ def _old_path(target: Path) -> Path:
     return target.with_name(f".{target.name}{OLD_SUFFIX}")
 
 
-def _ours(folder: Path) -> bool:
-    """A folder ipeep may delete: empty, or holding only what its marker lists."""
+def _ours(folder: Path, *, by_name: bool = False) -> bool:
+    """A folder ipeep may delete: empty, or holding only what its marker lists, as ipeep wrote it (or, ``by_name``,
+    whatever those files hold: a staging folder, whose files a kill may have left half written)."""
     files, _ = _contents(folder)
-    return not files or (_read_marker(folder) is not None and not _foreign(folder))
+    if not files:
+        return True
+    marker = _read_marker(folder)
+    if marker is None:
+        return False
+    if by_name:
+        return files - {MARKER} <= set(marker)
+    return not _foreign(folder)
 
 
 def recover_output_folder(target: str | Path) -> None:
@@ -495,7 +503,7 @@ def recover_output_folder(target: str | Path) -> None:
         elif _ours(old):
             shutil.rmtree(old)
     for staging in _siblings(target, STAGING_TAG):
-        if _ours(staging):
+        if _ours(staging, by_name=True):
             shutil.rmtree(staging)
 
 

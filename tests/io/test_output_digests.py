@@ -145,3 +145,19 @@ def test_sweep_refuses_an_edited_summary_before_any_case_runs(tmp_path, monkeypa
     said = " ".join(result.output.replace("│", " ").split())
     assert result.exit_code == 2 and "axis-x.png" in said and "changed since ipeep wrote" in said, result.output
     assert (out / "axis-x.png").read_bytes() == b"my png"
+
+
+def test_a_staging_folder_a_kill_left_with_a_half_written_file_is_removed(tmp_path):
+    out = write_folder_atomic(tmp_path / "rep", OLD)
+    staging = tmp_path / ".rep.ipeep-staging-x1"
+    (staging / "figures").mkdir(parents=True)
+    (staging / MARKER).write_bytes(output._marker_bytes({n: {hashlib.sha256(d).hexdigest()} for n, d in NEW.items()}))
+    (staging / "report.html").write_bytes(NEW["report.html"])
+    (staging / "figures/a.png").write_bytes(NEW["figures/a.png"][:2])  # killed while writing it
+    check_output_folder(out)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"] and snapshot(out) == OLD
+    (staging / "figures").mkdir(parents=True)  # a file the marker does not list: left alone
+    (staging / MARKER).write_bytes(output._marker_bytes({}))
+    (staging / "figures/mine.png").write_bytes(b"mine")
+    check_output_folder(out)
+    assert (staging / "figures/mine.png").read_bytes() == b"mine"
