@@ -2,11 +2,14 @@
 written; a folder of outputs is ipeep's only if its marker says so; every number written is finite.
 
 Output folders (the review's report, a sweep's summary) follow one rule. A folder ipeep writes carries a marker
-file, :data:`MARKER`, listing the files ipeep put there. A folder that is missing, empty, or holds nothing but
-what its marker lists is ipeep's, and a new version replaces the old one as a whole by an atomic exchange of two
-folders (``renameat2(RENAME_EXCHANGE)`` on Linux), so that at every instant the path holds the old or the new
-folder. A folder holding anything else is refused unless the caller forces it; forced, ipeep adds its files
-beside the others, never overwrites a file it did not write and deletes nothing it did not write. Folders left
+file, :data:`MARKER`, listing the files ipeep put there and the SHA-256 of each. A folder that is missing, empty,
+or holds nothing but what its marker lists, each file as ipeep wrote it, is ipeep's, and a new version replaces
+the old one as a whole by an atomic exchange of two folders (``renameat2(RENAME_EXCHANGE)`` on Linux), so that at
+every instant the path holds the old or the new folder. A folder holding anything else (a file of the user's, or
+one of ipeep's changed since) is refused unless the caller forces it; forced, ipeep adds its files beside the
+others, never overwrites a file it did not write or that was changed since, and deletes nothing but its own
+unchanged files. A marker of a version before the digests (names only) vouches for the files it names whatever
+they hold, as those versions had it; the next write records their digests. Folders left
 beside the target by a killed run are recognised by name and marker and restored or removed on the next run.
 
 Output files named on the command line (``--json``, ``--csv``, ``--xlsx``, ``import -o``, each plot of a
@@ -36,7 +39,8 @@ from typing import Any
 from ipeep.errors import OutputError
 
 MARKER = ".ipeep-output.json"
-"""Name of the file that marks a folder as written by ipeep; it lists the files ipeep wrote there."""
+"""Name of the file that marks a folder as written by ipeep; it lists the files ipeep wrote there (``files``) and
+the SHA-256 of each (``sha256``)."""
 STAGING_TAG = ".ipeep-staging-"
 OLD_SUFFIX = ".old"
 MAX_LISTED = 5
@@ -396,7 +400,7 @@ def _read_marker(folder: Path) -> dict[str, frozenset[str]] | None:
     files = data.get("files") if isinstance(data, dict) else None
     if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
         return None
-    if "sha256" not in data:  # written by ipeep before 0.9 (names only)
+    if "sha256" not in data:  # written by an earlier version of ipeep (names only)
         return dict.fromkeys(files, frozenset())
     digests = data["sha256"]
     if not isinstance(digests, dict):
@@ -559,7 +563,7 @@ def check_output_folder(target: str | Path, *, force: bool = False, names: Itera
     """Refuse, before anything is computed, an output folder ipeep may not write; recover a killed run's leftovers.
 
     A file ipeep wrote in the folder stays ipeep's while it holds what ipeep wrote (its SHA-256, in the folder's
-    marker); once changed it counts as the user's. A marker written by a version of ipeep before 0.9 lists names
+    marker); once changed it counts as the user's. A marker written by an earlier version of ipeep lists names
     only: the files it names count as ipeep's whatever they hold (as those versions had it), until ipeep next
     writes the folder and records their digests.
 
