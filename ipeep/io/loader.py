@@ -325,7 +325,8 @@ INPUT_KINDS = {"trainset": ("ipeep.model.trainset", "Trainset", "trainsets"),
                "corridor": ("ipeep.model.corridor", "Corridor", "corridors"),
                "study": ("ipeep.model.study", "Study", "studies"),
                "vehicle": ("ipeep.model.vehicle", "Vehicle", "vehicles"),
-               "sweep": ("ipeep.model.sweep", "SweepPlan", "sweeps")}
+               "sweep": ("ipeep.model.sweep", "SweepPlan", "sweeps"),
+               "track_spectrum": ("ipeep.ride.track", "BilinearSpectrum", "")}
 """Every input kind a file may declare with ``kind:``: the module and class of its schema, imported when a file
 of that kind is read (a run builds the trainset and corridor schemas only), and the bundled folder of its
 files."""

@@ -211,7 +211,12 @@ def p95_of_short_rms(frequency_hz: np.ndarray, psd: np.ndarray, weighting: str |
     ms = sw @ trapezoid
     positive = ms > 0
     safe = np.where(positive, ms, 1.0)
-    be = safe**2 / np.where(positive, (sw * sw) @ trapezoid, 1.0)
+    # B_e is a ratio of integrals of S_w and S_w^2: formed on S_w scaled to its peak, so that neither squares
+    # underflow (or overflow) for a very small (or large) spectrum
+    peak = np.max(np.abs(sw), axis=-1, keepdims=True)
+    unit = sw / np.where(peak > 0, peak, 1.0)
+    unit_ms = unit @ trapezoid
+    be = unit_ms**2 / np.where(positive, (unit * unit) @ trapezoid, 1.0)
     return _scalar(np.where(positive, np.sqrt(safe) * (1.0 + Z95 / (2.0 * np.sqrt(be * window_s))), 0.0))
 
 

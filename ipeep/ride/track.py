@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from ipeep.errors import InputError
 from ipeep.model.base import Spec
@@ -273,6 +273,15 @@ class BilinearComponent(Spec):
         default_factory=list, description="rms amplitude of the rail-length harmonics 1, 2, ... (report: four)")
 
 
+TRACK_RMS_RANGE_M = (2.5e-6, 0.5)
+"""Range [m] of a spectrum component's rms irregularity over wavelengths of 3-300 ft (:meth:`BilinearSpectrum
+.component_rms_m`): 0.1 mil to 20 in, about the report's class-6 surface (4 mm) divided or multiplied by a
+thousand. Outside it the spectrum is a slip of unit or of exponent, and its accelerations may not even be
+representable as numbers."""
+RMS_WAVELENGTHS_FT = (3.0, 300.0)
+"""Wavelengths [ft] over which :meth:`BilinearSpectrum.component_rms_m` integrates a spectrum."""
+
+
 class BilinearSpectrum(Spec):
     """A track spectrum file (``--track FILE``): the report's form for each of the three components."""
 
@@ -283,6 +292,29 @@ class BilinearSpectrum(Spec):
     surface: BilinearComponent
     alignment: BilinearComponent
     cross_level: BilinearComponent
+
+    @model_validator(mode="after")
+    def _plausible(self) -> BilinearSpectrum:
+        low, high = TRACK_RMS_RANGE_M
+        for name in ("surface", "alignment", "cross_level"):
+            rms = self.component_rms_m(name)
+            if not low <= rms <= high:
+                raise InputError(f"the spectrum's rms irregularity over {RMS_WAVELENGTHS_FT[0]:g}-"
+                                 f"{RMS_WAVELENGTHS_FT[1]:g} ft wavelengths is {rms:.3g} m, outside {low:g}-{high:g} "
+                                 "m; check its coefficient (in^2/(cycle/ft)/ft^N1), exponents and breakpoint",
+                                 field=name)
+        return self
+
+    def component_rms_m(self, name: str) -> float:
+        """The rms irregularity [m] of component ``name`` (without its harmonics) over the wavelengths of
+        :data:`RMS_WAVELENGTHS_FT`: :math:`\\sqrt{\\int P\\,dn}` of :func:`bilinear_psd`, on 400 log-spaced
+        spatial frequencies (trapezoidal rule)."""
+        comp = getattr(self, name)
+        n = np.geomspace(1.0 / RMS_WAVELENGTHS_FT[1], 1.0 / RMS_WAVELENGTHS_FT[0], 400) / FOOT_M
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            psd = bilinear_psd(n, comp.coefficient, comp.exponent_long, comp.exponent_short, comp.breakpoint)
+            mean_square = float(np.sum(0.5 * (psd[1:] + psd[:-1]) * np.diff(n)))
+        return math.sqrt(mean_square) if math.isfinite(mean_square) and mean_square >= 0 else math.inf
 
 
 @dataclass(frozen=True)
@@ -400,17 +432,10 @@ def load_track_spectrum(path: str | Path) -> TrackSpectrum:
     ----------
     Report appendix D.3 and figure D-3 (bilinear PSD form with 39-ft rail-joint harmonics).
     """
-    from ipeep.io.loader import load_document
+    from ipeep.io.loader import load_document, parse
 
     data = load_document(path)
-    try:
-        spec = BilinearSpectrum.model_validate(data)
-    except InputError as exc:
-        raise exc.in_file(str(path)) from None
-    except Exception as exc:  # pydantic ValidationError: report the first problem with its field
-        errors = getattr(exc, "errors", lambda: [])()
-        first = errors[0] if errors else {"loc": (), "msg": str(exc)}
-        raise InputError(first["msg"], field=".".join(str(p) for p in first["loc"]), file=str(path)) from None
+    spec = parse(data, BilinearSpectrum, file=str(path))
     return TrackSpectrum(spec.name, "bilinear", spec.description, bilinear=spec)
 
 

@@ -106,3 +106,13 @@ def test_en12299_nmv_and_p95():
 def test_unknown_weighting_is_an_input_error():
     with pytest.raises(InputError, match="weighting"):
         frequency_weighting(1.0, "Wz")
+
+
+def test_the_short_rms_percentile_scales_with_the_spectrum_down_to_the_smallest_doubles():
+    # a_P95 is a_w times a factor of B_e, a ratio of integrals that a scale of the PSD leaves unchanged: so
+    # a_P95(c S) = sqrt(c) a_P95(S), also where the squares of c S underflow (they had given 0/0 = NaN)
+    f = np.linspace(0.5, 80.0, 400)
+    psd = 1e-3 / (1.0 + (f / 4.0) ** 2)
+    base = p95_of_short_rms(f, psd, "Wd")
+    for scale in (1e-300, 1e-200, 1e200):
+        assert p95_of_short_rms(f, scale * psd, "Wd") == pytest.approx(math.sqrt(scale) * base, rel=1e-12)

@@ -153,3 +153,30 @@ def test_bad_component_and_frequency():
         track_psd("nec-1975", 0.1, "gauge")
     with pytest.raises(InputError, match="positive"):
         track_psd("nec-1975", 0.0)
+
+
+def test_a_spectrum_file_of_implausible_size_is_refused_by_ride_and_validate(tmp_path):
+    # C = 1e-300 made every acceleration underflow (NaN out of the EN 12299 percentile); C = 1e6 lambda^10 with
+    # a 1e5 m break overflowed: both are refused with the component named, by ride --track and by validate
+    from typer.testing import CliRunner
+
+    from ipeep.cli import app
+
+    for name, comp in (("tiny", "{coefficient: 1.0e-300, exponent_long: 0, exponent_short: 0, breakpoint: 1 m}"),
+                       ("huge", "{coefficient: 1.0e6, exponent_long: 10, exponent_short: -10, breakpoint: 1e5 m}")):
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(f"kind: track_spectrum\nname: {name}\nsurface: {comp}\nalignment: {comp}\n"
+                        f"cross_level: {comp}\n")
+        for args in (["validate", str(path)], ["ride", "metroliner", "--speed", "110 mph", "--track", str(path)]):
+            res = CliRunner().invoke(app, args)
+            said = " ".join(res.output.split())
+            assert res.exit_code == 2 and f"{path}: surface: the spectrum's rms irregularity" in said, said
+
+
+def test_the_rms_irregularity_of_the_nec_surface_is_its_closed_form():
+    # P = C lambda^2 beyond 25 ft, C 25^-2 lambda^4 below (in^2/(cycle/ft), lambda in ft; appendix D.3):
+    # int P dn over n = 1/300..1/3 cycle/ft = C (300 - 25) + C 25^-2 (25^3 - 3^3) / 3
+    c = 1.0e-4
+    mean_square_in2 = c * (300 - 25) + c / 25**2 * (25**3 - 3**3) / 3
+    assert SPECTRA["nec-1975"].bilinear.component_rms_m("surface") == pytest.approx(
+        math.sqrt(mean_square_in2) * INCH_M, rel=1e-4)
