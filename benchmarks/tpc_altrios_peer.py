@@ -139,6 +139,9 @@ class Peer:
 
 
 def main() -> None:
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: python benchmarks/tpc_altrios_peer.py ROUTE.json (started by benchmarks/tpc_speed.py, "
+                         "which times ipeep against it)")
     route = json.loads(Path(sys.argv[1]).read_text())
     peer = Peer(route)
     first = peer.run()  # a warm-up run, which also gives the train's weight as ALTRIOS computes it
