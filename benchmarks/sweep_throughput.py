@@ -34,7 +34,6 @@ import argparse
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -115,16 +114,22 @@ def _waits(pids: list[int]) -> dict[int, float]:
 
 
 class TimedPool(PoolExecutor):
-    """A pool that records when it had chunks in flight, and its workers' CPU and wait times then."""
+    """A pool that records when it had chunks in flight (from the first chunk sent to the last result received,
+    not the parent's work before and after), and its workers' CPU and wait times then."""
 
     def __init__(self, workers: int):
         super().__init__(workers)
         self.span: list[float] = []
 
-    def map_unordered(self, fn: Any, context: Any, chunks: Any) -> Iterator[list[dict]]:
-        self.span.append(time.perf_counter())
-        yield from super().map_unordered(fn, context, chunks)
-        self.span.append(time.perf_counter())
+    def _send(self, worker: Any, message: tuple[Any, ...]) -> None:
+        if not self.span:
+            self.span.append(time.perf_counter())
+        super()._send(worker, message)
+
+    def _receive(self, worker: Any) -> tuple[int, bool, Any]:
+        answer = super()._receive(worker)
+        self.span[1:] = [time.perf_counter()]
+        return answer
 
 
 def measured(plan: Path, output: Path, executor: Executor) -> dict[str, Any]:
