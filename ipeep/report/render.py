@@ -34,8 +34,20 @@ def render_html(doc: ReportDocument) -> str:
     return _environment().get_template("report.html.j2").render(doc=doc)
 
 
+_MD_TEXT = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;"})
+"""Entities for the characters of raw HTML and autolinks in Markdown."""
+
+
+def _md_text(text: str) -> str:
+    """Free text for the Markdown report, inert whatever the inputs put in it (a trainset's or a curve's name, a
+    note): no raw HTML (:data:`_MD_TEXT`) and no inline link (``](`` escaped); a viewer shows the same
+    characters."""
+    return text.translate(_MD_TEXT).replace("](", "]\\(")
+
+
 def _md_escape(text: str) -> str:
-    return text.replace("|", "\\|").replace("\n", " ")
+    """Text for a cell of a Markdown table: inert (:func:`_md_text`), on one line, its bars escaped."""
+    return _md_text(text).replace("|", "\\|").replace("\n", " ")
 
 
 def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
@@ -48,7 +60,7 @@ def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
     figure_dir : str
         Folder of the PNG files, relative to the Markdown file.
     """
-    out = [f"# {doc.title}", "", doc.subtitle, "", "## Summary (table 2-1 criteria)", ""]
+    out = [f"# {_md_text(doc.title)}", "", _md_text(doc.subtitle), "", "## Summary (table 2-1 criteria)", ""]
     out.append("| Issue | Measure | " + " | ".join(map(_md_escape, doc.columns)) + " |")
     out.append("|" + "---|" * (len(doc.columns) + 2))
     for row in doc.matrix:
@@ -58,17 +70,17 @@ def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
         out.append(f"| {_md_escape(row.issue)} | {_md_escape(measure)} | "
                    + " | ".join(map(_md_escape, cells)) + " |")
     if doc.findings:
-        out += ["", "### Findings", ""] + [f"- {f}" for f in doc.findings]
+        out += ["", "### Findings", ""] + [f"- {_md_text(f)}" for f in doc.findings]
     for section in doc.sections:
-        out += ["", f"## {section.title}", "", f"*{section.reference}*", ""]
-        out += [p + "\n" for p in section.paragraphs]
+        out += ["", f"## {_md_text(section.title)}", "", f"*{_md_text(section.reference)}*", ""]
+        out += [_md_text(p) + "\n" for p in section.paragraphs]
         for missing in section.missing:
-            out.append(f"> Data missing: {missing}\n")
+            out.append(f"> Data missing: {_md_text(missing)}\n")
         for table in section.tables:
             out += _md_table(table)
         for fig in section.figures:
-            out += [f"![{_md_escape(fig.caption)}]({figure_dir}/{fig.name}.png)", "", f"*{fig.caption}*", ""]
-    out += ["", "## Assumptions", ""] + [f"- {a}" for a in doc.assumptions]
+            out += [f"![{_md_escape(fig.caption)}]({figure_dir}/{fig.name}.png)", "", f"*{_md_text(fig.caption)}*", ""]
+    out += ["", "## Assumptions", ""] + [f"- {_md_text(a)}" for a in doc.assumptions]
     out += ["", "## Provenance of inputs", ""]
     for table in doc.provenance:
         out += _md_table(table)
@@ -76,11 +88,11 @@ def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
 
 
 def _md_table(table) -> list[str]:
-    lines = [f"**{table.title}**", "", "| " + " | ".join(map(_md_escape, table.header)) + " |",
+    lines = [f"**{_md_text(table.title)}**", "", "| " + " | ".join(map(_md_escape, table.header)) + " |",
              "|" + "---|" * len(table.header)]
     lines += ["| " + " | ".join(map(_md_escape, row)) + " |" for row in table.rows]
     if table.note:
-        lines += ["", f"*{table.note}*"]
+        lines += ["", f"*{_md_text(table.note)}*"]
     return lines + [""]
 
 

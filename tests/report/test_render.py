@@ -50,6 +50,19 @@ def test_markdown_has_the_same_content():
     assert "> Data missing: no data for B" in md
 
 
+def test_markdown_keeps_names_from_the_inputs_inert():
+    # a trainset or curve name is the user's text: in report.md it must not become raw HTML or a link
+    doc = document()
+    evil = "<script>alert(1)</script> [click](javascript:alert(2))"
+    section = Section("perf", evil, "sec. 2.3", (f"{evil} ran.",), (Table(evil, ("Train",), ((evil,),), evil),),
+                      (), (evil,))
+    md = render_markdown(ReportDocument(doc.title, evil, doc.columns, doc.matrix, (section,), (evil,),
+                                        doc.provenance, doc.data, findings=(evil,)))
+    assert "<script>" not in md and "](javascript:" not in md
+    assert md.count("&lt;script&gt;alert(1)&lt;/script&gt; [click]\\(javascript:alert(2))") >= 7
+    assert "Review &lt;of&gt; &amp; test" in md
+
+
 def test_write_report_replaces_its_own_folder_and_refuses_others(tmp_path):
     out = tmp_path / "rep"
     write_report(document(), out)
