@@ -97,6 +97,17 @@ def test_any_efficiency_outside_zero_to_one_is_refused(field, value, as_map):
     assert problem.file == "t.yaml" and problem.field.startswith(f"propulsion.{field}")
 
 
+def _refused_field(doc: dict, path: tuple, value, message: str) -> str:
+    """The field of the first problem ``parse`` finds in ``doc`` with ``value`` at ``path`` (matching ``message``)."""
+    target = doc
+    for key in path[:-1]:
+        target = target[key]
+    target[path[-1]] = value
+    with pytest.raises(InputError, match=message) as err:
+        parse(doc, file="t.yaml")
+    return err.value.problems[0].field
+
+
 @pytest.mark.parametrize(("path", "value", "message"), [
     (("max_speed",), "1e9 mph", "physical range"),
     (("consist", 0, "count"), 100_000_000, "less than or equal to 500"),
@@ -106,14 +117,7 @@ def test_any_efficiency_outside_zero_to_one_is_refused(field, value, as_map):
     (("propulsion", "rated_power"), "1 kW**1000000", "power"),
 ])
 def test_absurd_values_are_refused_naming_the_field(trainset_doc, path, value, message):
-    doc = copy.deepcopy(trainset_doc)
-    target = doc
-    for key in path[:-1]:
-        target = target[key]
-    target[path[-1]] = value
-    with pytest.raises(InputError, match=message) as err:
-        parse(doc, file="t.yaml")
-    assert err.value.problems[0].field == ".".join(map(str, path))
+    assert _refused_field(copy.deepcopy(trainset_doc), path, value, message) == ".".join(map(str, path))
 
 
 @pytest.mark.parametrize(("path", "value", "message"), [
@@ -132,13 +136,7 @@ def test_values_the_models_refuse_later_are_refused_by_the_schema(path, value, m
     doc = load_document(bundled("trainsets/metroliner.yaml"))
     doc["min_operating_temperature"], doc["max_operating_temperature"] = "-13 degF", "104 degF"
     doc["vehicle_types"]["metroliner"].setdefault("strength", {})
-    target = doc
-    for key in path[:-1]:
-        target = target[key]
-    target[path[-1]] = value
-    with pytest.raises(InputError, match=message) as err:
-        parse(doc, file="t.yaml")
-    field = err.value.problems[0].field
+    field = _refused_field(doc, path, value, message)
     assert field == ".".join(path) or field == "min_operating_temperature", field
 
 
