@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import re
 from functools import cache
 from pathlib import Path
 
@@ -34,15 +35,16 @@ def render_html(doc: ReportDocument) -> str:
     return _environment().get_template("report.html.j2").render(doc=doc)
 
 
-_MD_TEXT = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;"})
-"""Entities for the characters of raw HTML and autolinks in Markdown."""
+_MD_TAG = re.compile(r"<(?=[A-Za-z/!?])")
+"""A ``<`` that would open raw HTML or an autolink in Markdown (``<script>``, ``</a>``, ``<!--``, ``<http:...>``);
+``<=`` and ``< 5`` are text."""
 
 
 def _md_text(text: str) -> str:
     """Free text for the Markdown report, inert whatever the inputs put in it (a trainset's or a curve's name, a
-    note): no raw HTML (:data:`_MD_TEXT`) and no inline link (``](`` escaped); a viewer shows the same
-    characters."""
-    return text.translate(_MD_TEXT).replace("](", "]\\(")
+    note): no raw HTML or autolink (:data:`_MD_TAG`, as ``&lt;``) and no inline link (``](`` escaped); a viewer
+    shows the same characters."""
+    return _MD_TAG.sub("&lt;", text).replace("](", "]\\(")
 
 
 def _md_escape(text: str) -> str:

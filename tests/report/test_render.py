@@ -13,6 +13,7 @@ import pytest  # noqa: E402
 from ipeep.errors import OutputError  # noqa: E402
 from ipeep.report import Figure, ReportDocument, Section, Table, render_html, render_markdown, write_report  # noqa: E402
 from ipeep.report.document import MatrixCell, MatrixRow  # noqa: E402
+from ipeep.report.render import _md_text  # noqa: E402
 
 
 def document() -> ReportDocument:
@@ -59,8 +60,9 @@ def test_markdown_keeps_names_from_the_inputs_inert():
     md = render_markdown(ReportDocument(doc.title, evil, doc.columns, doc.matrix, (section,), (evil,),
                                         doc.provenance, doc.data, findings=(evil,)))
     assert "<script>" not in md and "](javascript:" not in md
-    assert md.count("&lt;script&gt;alert(1)&lt;/script&gt; [click]\\(javascript:alert(2))") >= 7
-    assert "Review &lt;of&gt; &amp; test" in md
+    assert md.count("&lt;script>alert(1)&lt;/script> [click]\\(javascript:alert(2))") >= 7
+    assert "Review &lt;of> & test" in md
+    assert _md_text("L/V <= 1.0, R&D, a < b > c") == "L/V <= 1.0, R&D, a < b > c"  # text, left as it is
 
 
 def test_write_report_replaces_its_own_folder_and_refuses_others(tmp_path):
