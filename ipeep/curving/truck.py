@@ -794,8 +794,15 @@ class TruckModel:
         self.suspension_curvature_load = self.elements.curvature_load
         p = params
         nominal = 0.5 * p.static_axle_load_n
-        self.nominal_patch = _nominal_contact(p.wheel_radius_m, p.rail_crown_radius_m, nominal, p.youngs_modulus_pa,
-                                              p.poisson_ratio)
+        try:
+            self.nominal_patch = _nominal_contact(p.wheel_radius_m, p.rail_crown_radius_m, nominal,
+                                                  p.youngs_modulus_pa, p.poisson_ratio)
+        except InputError as exc:
+            if exc.problems[0].field != "a_over_b":
+                raise
+            raise InputError(f"a wheel of {2 * p.wheel_radius_m:.4g} m diameter on a rail crown of "
+                             f"{p.rail_crown_radius_m:.4g} m radius: {exc.problems[0].message}; check the wheel "
+                             "diameter", field="wheel_diameter") from None
         self.nominal_wheel_load_n = nominal
         patch = self.nominal_patch
         self.constants = eq.constants(p, self.suspension_matrix, self.suspension_curvature_load, patch.f11_n,

@@ -154,3 +154,17 @@ def test_route_with_superelevation_beyond_the_gauge_exits_2(files, tmp_path):
     result = CliRunner().invoke(app, ["curving", str(files["train.yaml"]), "--route", str(path)])
     assert result.exit_code == 2, result.output
     assert "superelevation" in result.output
+
+
+def test_a_wheel_too_small_for_the_contact_model_names_its_diameter(tmp_path):
+    # a 0.01 in wheel makes a contact ellipse outside Kalker's table: the message named the internal a_over_b
+    from ipeep.data import bundled_files
+
+    text = bundled_files()["trainsets/metroliner.yaml"].read_text()
+    assert "wheel_diameter: 36 in" in text
+    train = tmp_path / "tiny-wheels.yaml"
+    train.write_text(text.replace("wheel_diameter: 36 in", "wheel_diameter: 0.01 in", 1))
+    res = CliRunner().invoke(app, ["curving", str(train), "--route", "nec-washington-new-york"])
+    said = " ".join(res.output.split())
+    assert res.exit_code == 2, said
+    assert f"{train}: vehicle_types.metroliner.wheel_diameter: " in said and "Kalker's table" in said, said
