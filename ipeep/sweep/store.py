@@ -22,7 +22,7 @@ import json
 import math
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -82,9 +82,7 @@ def table_digests(journal: str | Path) -> tuple[str, ...]:
     except OSError:
         return ()
     try:
-        size = os.fstat(fd).st_size
-        digests = _last_table(os.pread(fd, TAIL_BYTES, max(0, size - TAIL_BYTES)))
-        return digests if digests or size <= TAIL_BYTES else _last_table(os.pread(fd, size, 0))
+        return _search_table(os.fstat(fd).st_size, lambda offset, count: os.pread(fd, count, offset))
     except OSError:
         return ()
     finally:
@@ -92,14 +90,19 @@ def table_digests(journal: str | Path) -> tuple[str, ...]:
 
 
 def _table_in(fh: Any) -> tuple[str, ...]:
-    """:func:`_last_table` of an open journal: its last :data:`TAIL_BYTES` searched first, then all of it."""
-    size = fh.seek(0, os.SEEK_END)
-    fh.seek(max(0, size - TAIL_BYTES))
-    digests = _last_table(fh.read())
-    if not digests and size > TAIL_BYTES:
-        fh.seek(0)
-        digests = _last_table(fh.read())
-    return digests
+    """:func:`_last_table` of an open journal (:func:`_search_table`)."""
+    def read(offset: int, count: int) -> bytes:
+        fh.seek(offset)
+        return fh.read(count)
+
+    return _search_table(fh.seek(0, os.SEEK_END), read)
+
+
+def _search_table(size: int, read: Callable[[int, int], bytes]) -> tuple[str, ...]:
+    """:func:`_last_table` of a journal of ``size`` bytes that ``read(offset, count)`` reads: its last
+    :data:`TAIL_BYTES` searched first, then all of it."""
+    digests = _last_table(read(max(0, size - TAIL_BYTES), TAIL_BYTES))
+    return digests if digests or size <= TAIL_BYTES else _last_table(read(0, size))
 
 
 def _last_table(data: bytes) -> tuple[str, ...]:
