@@ -41,6 +41,7 @@ from pydantic import Field, model_validator
 
 from ipeep.errors import InputError
 from ipeep.model.base import Spec
+from ipeep.ride.bands import trapezoid_weights
 from ipeep.units import FOOT_M, INCH_M, Length, SmallLength
 
 COMPONENTS = ("surface", "alignment", "cross_level")
@@ -308,12 +309,12 @@ class BilinearSpectrum(Spec):
     def component_rms_m(self, name: str) -> float:
         """The rms irregularity [m] of component ``name`` (without its harmonics) over the wavelengths of
         :data:`RMS_WAVELENGTHS_FT`: :math:`\\sqrt{\\int P\\,dn}` of :func:`bilinear_psd`, on 400 log-spaced
-        spatial frequencies (trapezoidal rule)."""
+        spatial frequencies (trapezoidal rule, :func:`ipeep.ride.bands.trapezoid_weights`)."""
         comp = getattr(self, name)
         n = np.geomspace(1.0 / RMS_WAVELENGTHS_FT[1], 1.0 / RMS_WAVELENGTHS_FT[0], 400) / FOOT_M
         with np.errstate(over="ignore", under="ignore", invalid="ignore"):
             psd = bilinear_psd(n, comp.coefficient, comp.exponent_long, comp.exponent_short, comp.breakpoint)
-            mean_square = float(np.sum(0.5 * (psd[1:] + psd[:-1]) * np.diff(n)))
+            mean_square = float(psd @ trapezoid_weights(n))
         return math.sqrt(mean_square) if math.isfinite(mean_square) and mean_square >= 0 else math.inf
 
 
