@@ -369,7 +369,7 @@ def _unsettled(exc: ConvergenceError, members: list[tuple[TableVehicle, Vehicle,
         return exc
     row, column = exc.unsettled
     table_vehicle, vehicle, trainset = members[row]
-    key = next((k for k, v in trainset.vehicle_types.items() if v is vehicle), None) if trainset else None
+    key = trainset.type_key(vehicle) if trainset else None
     where = f"{table_vehicle.label} in curve {curve_label(curves[column], column)}"
     field = "" if key is None else f"vehicle_types.{key}.suspension"
     return ConvergenceError(f"{where}: {exc.problems[0].message}", field=field, unsettled=exc.unsettled)

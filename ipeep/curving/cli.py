@@ -144,8 +144,7 @@ def _in_vehicle_type(exc: InputError, vehicle, trainset) -> InputError:
     ``vehicle_types``, where the file holds them."""
     from ipeep.model.vehicle import Vehicle
 
-    key = next((k for k, v in trainset.vehicle_types.items() if v is vehicle or v.name == vehicle.name), None) \
-        if trainset is not None else None
+    key = trainset.type_key(vehicle) if trainset is not None else None
     if key is None:
         return exc
     own = set(Vehicle.model_fields)

@@ -304,6 +304,12 @@ class Trainset(Spec):
         """The vehicles in order from the lead."""
         return [self.vehicle_types[e.type] for e in self.consist for _ in range(e.count)]
 
+    def type_key(self, vehicle: Vehicle) -> str | None:
+        """The key under ``vehicle_types`` of a vehicle type of this trainset (the object itself, else one of its
+        name), as the file names it (``vehicle_types.<key>.suspension``); None when it is not one of them."""
+        found = next((k for k, v in self.vehicle_types.items() if v is vehicle), None)
+        return found or next((k for k, v in self.vehicle_types.items() if v.name == vehicle.name), None)
+
     @property
     def length_m(self) -> float:
         return sum(v.length for v in self.vehicles)

@@ -308,7 +308,7 @@ def step_curving(train: TrainReview, ctx: ReviewContext) -> None:
     for (unbalance, i, curve, speed), (j, result) in zip(critical, governing, strict=True):
         vehicle = vehicles[j]
         if result.wheel_unloaded:  # the curve speed of appendix B and the truck model of appendix C disagree
-            key = next((k for k, v in train.reviewed.vehicle_types.items() if v is vehicle), vehicle.name)
+            key = train.reviewed.type_key(vehicle) or vehicle.name
             raise InputError(f"{vehicle.name} overturns in {curve.name or f'curve {i + 1}'} at "
                              f"{display(speed, 'speed', 'us')} ({display(speed, 'speed', 'si')}), the speed it "
                              "runs the curve at: a wheel is unloaded (vertical load <= 0), so its L/V "
