@@ -22,10 +22,14 @@ bundled plan is also timed on a copy of its study's files with a comment appende
 so that nothing kept by content is used again (``its files changed each time``).
 
 Targets: at least 200 runs per CPU-second on the NEC plan's cases, and both cores busy (runnable and balanced,
->= 90 %) on the small bundled plan. The same plans in-process on one core (compiled kernels loaded first) are the
-reference. The load average is printed: other work on the machine inflates wall times (CPU seconds much less so).
+>= 90 %) on the small bundled plan. One sweep of the small plan lasts about 12 ms, so its own busy figure is as much
+the scheduler's jitter as the pool's (single sweeps measure 83-98 % runnable, and now and then one is stalled by
+other work on the machine): the busy target is judged on the median of ``--busy-sweeps`` sweeps of it on the warm
+pool of 2, with their least and greatest printed beside it. The same plans in-process on one core (compiled kernels
+loaded first) are the reference. The load average is printed: other work on the machine inflates wall times (CPU
+seconds much less so).
 
-Run: ``python benchmarks/sweep_throughput.py [--values N] [--repeat N]``
+Run: ``python benchmarks/sweep_throughput.py [--values N] [--repeat N] [--busy-sweeps N]``
 """
 
 from __future__ import annotations
@@ -168,6 +172,15 @@ def best(plan: Path, folder: Path, executor: Executor, repeat: int, tag: str,
     return min(runs, key=lambda m: m["cpu_s"])
 
 
+def spread(runs: list[dict[str, Any]]) -> dict[str, tuple[float, float, float]]:
+    """Least, median and greatest of each sweep's busy figures (``busy``, ``runnable``, ``balance``)."""
+    out = {}
+    for name in ("busy", "runnable", "balance"):
+        values = sorted(m[name] for m in runs)
+        out[name] = (values[0], values[len(values) // 2], values[-1])
+    return out
+
+
 def report(label: str, m: dict[str, Any]) -> None:
     pool = "" if m["busy"] is None else (f"  on CPU {100 * m['busy']:3.0f} %  runnable {100 * m['runnable']:3.0f} %"
                                          f"  balance {100 * m['balance']:3.0f} %")
@@ -190,6 +203,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--values", type=int, default=12, help="values per axis of the dense plan")
     parser.add_argument("--repeat", type=int, default=3, help="sweeps timed per figure (the best is kept)")
+    parser.add_argument("--busy-sweeps", type=int, default=20,
+                        help="sweeps of the small plan whose median is the busy figure (pool of 2, warm)")
     args = parser.parse_args()
     print(state())
     figures: dict[tuple[str, int], dict[str, Any]] = {}
@@ -213,6 +228,8 @@ def main() -> None:
                 figures["changed", workers] = m = best(changed, folder, pool, args.repeat, f"c{workers}",
                                                        lambda i, w=workers: edit(files, f"pool of {w}, sweep {i}"))
                 report("bundled, its files changed each time", m)
+                if workers == 2:
+                    busy = spread([measured(small, folder / f"busy-{i}.csv", pool) for i in range(args.busy_sweeps)])
         print("process pool of 2, fresh (start-up included: the fork server's imports, kernels and units are not "
               "counted, the workers' first chunk is)")
         with TimedPool(2) as pool:
@@ -239,11 +256,13 @@ def main() -> None:
         rate = figures[label, 2]["cases"] / figures[label, 2]["cpu_s"]
         print(f"target {TARGET_RUNS_PER_CPU_S:.0f} runs per CPU-second ({label}, pool of 2, warm): {rate:.1f} "
               f"({'meets' if rate >= TARGET_RUNS_PER_CPU_S else 'MISSES'})")
-    small2 = figures[plans[0][0], 2]
-    ok = small2["runnable"] >= TARGET_BUSY and small2["balance"] >= TARGET_BUSY
-    print(f"target both cores busy on the small plan (runnable and balance >= {100 * TARGET_BUSY:.0f} %): runnable "
-          f"{100 * small2['runnable']:.0f} %, balance {100 * small2['balance']:.0f} %, "
-          f"on CPU {100 * small2['busy']:.0f} % ({'meets' if ok else 'MISSES'})")
+    ok = busy["runnable"][1] >= TARGET_BUSY and busy["balance"][1] >= TARGET_BUSY
+    shown = {k: " / ".join(f"{100 * v:.0f}" for v in busy[k]) for k in busy}
+    print(f"target both cores busy on the small plan (median of {args.busy_sweeps} sweeps, runnable and balance >= "
+          f"{100 * TARGET_BUSY:.0f} %): runnable {100 * busy['runnable'][1]:.0f} %, balance "
+          f"{100 * busy['balance'][1]:.0f} %, on CPU {100 * busy['busy'][1]:.0f} % ({'meets' if ok else 'MISSES'}); "
+          f"least / median / greatest: runnable {shown['runnable']} %, balance {shown['balance']} %, on CPU "
+          f"{shown['busy']} %")
     print(state())
 
 
