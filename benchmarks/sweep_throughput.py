@@ -130,9 +130,10 @@ class TimedPool(PoolExecutor):
             self.span.append(time.perf_counter())
         super()._send(worker, message)
 
-    def _receive(self, worker: Any) -> tuple[int, bool, Any]:
+    def _receive(self, worker: Any) -> tuple[int, bool, Any] | None:
         answer = super()._receive(worker)
-        self.span[1:] = [time.perf_counter()]
+        if answer is not None:  # (not a worker's message to the others)
+            self.span[1:] = [time.perf_counter()]
         return answer
 
 

@@ -33,6 +33,7 @@ from ipeep.io.kept import load_kept
 from ipeep.io.loader import dump, parse, resolve_reference
 from ipeep.io.study import load_study
 from ipeep.model import Corridor, Economics, Trainset
+from ipeep.sweep.executors import share, shared
 from ipeep.sweep.plan import FILE_AXES, Case, RunOptions, SweepPlan
 
 COST_ROOT = "cost"
@@ -325,7 +326,7 @@ _MODELS: dict[str, type[BaseModel]] = {"trainset": Trainset, "corridor": Corrido
 
 
 MAX_CACHED = 256
-"""Validated documents, opened documents and results a :class:`CaseCache` keeps (each; the most recently used)."""
+"""Validated documents and results a :class:`CaseCache` keeps (each; the most recently used)."""
 
 
 class CaseCache:
@@ -334,7 +335,8 @@ class CaseCache:
 
     A worker keeps one cache for all the chunks of a sweep it runs (:func:`run_chunk`), bounded to the
     :data:`MAX_CACHED` most recently used entries of each kind; the baseline's run (the key of no overrides,
-    which every case's cost outputs compare with) is always kept.
+    which every case's cost outputs compare with) is always kept. The baseline's trip figures on each corridor
+    and options (``trips``, by :func:`run_key`) are what the costs read of the baseline's runs.
     """
 
     def __init__(self, limit: int = MAX_CACHED) -> None:
@@ -342,7 +344,7 @@ class CaseCache:
         self.baseline: dict[str, Mapping[str, Any]] = {}
         self.models: OrderedDict[str, BaseModel] = OrderedDict()
         self.computed: OrderedDict[str, Mapping[str, Any]] = OrderedDict()
-        self.documents: OrderedDict[int, tuple[BaseModel, dict[str, Any]]] = OrderedDict()
+        self.trips: OrderedDict[str, TripFigures] = OrderedDict()
 
     def _keep(self, held: OrderedDict[Any, Any], key: Any, value: Any) -> Any:
         held[key] = value
@@ -361,18 +363,6 @@ class CaseCache:
         """Cache ``model`` under ``key`` (the least recently used entry goes beyond :attr:`limit`)."""
         return self._keep(self.models, key, model)
 
-    def shallow(self, model: BaseModel) -> dict[str, Any]:
-        """A fresh copy of :func:`_shallow` of ``model``, whose dump is made once while it stays cached.
-
-        A top-level copy suffices: :func:`_set_path` copies every container it descends into.
-        """
-        held = self.documents.get(id(model))
-        if held is None or held[0] is not model:
-            held = self._keep(self.documents, id(model), (model, _shallow(model)))
-        else:
-            self.documents.move_to_end(id(model))
-        return dict(held[1])
-
     def run(self, fn: CaseFunction, inputs: CaseInputs, overrides: Mapping[str, Any]) -> Mapping[str, Any]:
         """``fn(inputs)`` for a case of these overrides, computed once per :func:`run_key` while cached."""
         key = run_key(fn, overrides)
@@ -386,6 +376,23 @@ class CaseCache:
             found = self.baseline[key] = fn(inputs)
             return found
         return self._keep(self.computed, key, fn(inputs))
+
+    def baseline_trip(self, key: str, compute: Callable[[], TripFigures]) -> TripFigures:
+        """The baseline's trip figures of run key ``key``: kept here, else shared by another worker of the sweep
+        (:func:`~ipeep.sweep.executors.shared`), else computed (``compute()``), kept and shared."""
+        found = self.trips.get(key)
+        if found is not None:
+            self.trips.move_to_end(key)
+            return found
+        found = shared(key)
+        return self.keep_trip(key, compute()) if found is None else self._keep(self.trips, key, found)
+
+    def keep_trip(self, key: str, trip: TripFigures) -> TripFigures:
+        """Keep the baseline's trip figures of run key ``key``, and share them with the other workers of the
+        sweep the first time this cache keeps them (:func:`~ipeep.sweep.executors.share`)."""
+        if key not in self.trips:
+            share(key, trip)
+        return self._keep(self.trips, key, trip)
 
 
 def _is_cost_path(path: str) -> bool:
@@ -414,6 +421,19 @@ def _holds_models(value: Any) -> bool:
         return True
     items = value.values() if isinstance(value, dict) else value if isinstance(value, list | tuple) else ()
     return any(isinstance(v, BaseModel) for v in items)
+
+
+_opened_kept: OrderedDict[Any, Any] = OrderedDict()
+
+
+def _opened(model: BaseModel) -> dict[str, Any]:
+    """A fresh copy of :func:`_shallow` of ``model``, whose dump is made once per model object while kept (the
+    :data:`MODELS_KEPT` most recent): the base models and their sub-models are frozen and kept from one sweep
+    to the next (:mod:`ipeep.io.kept`, :meth:`Packed.model`), so a worker dumps them once, not once per sweep.
+
+    A top-level copy suffices: :func:`_set_path` copies every container it descends into.
+    """
+    return dict(_memo(_opened_kept, id(model), lambda: (model, _shallow(model)), lambda held: held[0] is model)[1])
 
 
 def _shallow(model: BaseModel) -> dict[str, Any]:
@@ -472,9 +492,9 @@ def case_inputs(context: SweepContext, overrides: Mapping[str, Any], cache: Case
         if found is None:
             base = _chosen(context, root, choice, cache)
             if by_root[root]:
-                doc = cache.shallow(base)
+                doc = _opened(base)
                 for rest, value in by_root[root].items():
-                    _set_path(doc, rest, value, f"{root}.{rest}", context.file, cache)
+                    _set_path(doc, rest, value, f"{root}.{rest}", context.file)
                 try:  # the base documents are dumps of validated models: only an override may be uncertain
                     base = parse(doc, model, file=context.file,
                                  nominal=any(isinstance(v, dict | list) for v in by_root[root].values()))
@@ -509,11 +529,11 @@ def _chosen(context: SweepContext, root: str, choice: Any, cache: CaseCache) -> 
     return found
 
 
-def _set_path(doc: dict[str, Any], path: str, value: Any, field_name: str, file: str, cache: CaseCache) -> None:
+def _set_path(doc: dict[str, Any], path: str, value: Any, field_name: str, file: str) -> None:
     """Set ``doc[a][b][0]...`` for the dotted ``path`` ``a.b.0``; missing mapping keys are created.
 
-    Sub-models met on the way are opened into copies of their :func:`_shallow` documents (``cache.shallow``)
-    and containers copied, so neither the base models nor the cached documents are ever changed.
+    Sub-models met on the way are opened into copies of their :func:`_shallow` documents (:func:`_opened`)
+    and containers copied, so neither the base models nor the kept documents are ever changed.
     """
     parts = path.split(".")
     node: Any = doc
@@ -538,7 +558,7 @@ def _set_path(doc: dict[str, Any], path: str, value: Any, field_name: str, file:
                              file=file)
         child = node[key]
         if isinstance(child, BaseModel):
-            child = cache.shallow(child)
+            child = _opened(child)
         elif isinstance(child, dict | list):
             child = dict(child) if isinstance(child, dict) else list(child)
         node[key] = child
@@ -579,8 +599,9 @@ def case_cost(context: SweepContext, inputs: CaseInputs, overrides: Mapping[str,
     base trainset (the study's baseline), both run on the case's corridor with the case's options.
 
     The baseline trip is the case function run on the base trainset with the case's corridor and options
-    (``overrides`` without the trainset ones; once per chunk for each); the case's own trip comes from
-    ``results``. Electric trains pay for the net
+    (``overrides`` without the trainset ones): once per sweep for each where another pool worker has shared it
+    by then (:meth:`CaseCache.baseline_trip`), else once per worker; the case's own trip comes from ``results``
+    (and is the baseline's when the case runs the base trainset). Electric trains pay for the net
     energy drawn, fuel-burning trains for their fuel (:func:`ipeep.economics.trip_from_run`).
 
     Parameters
@@ -618,12 +639,14 @@ def case_cost(context: SweepContext, inputs: CaseInputs, overrides: Mapping[str,
     """
     cache = cache or CaseCache()
     trip = trip_from_run(dict(results), inputs.trainset)
+    kept = {p: v for p, v in overrides.items() if p.split(".", 1)[0] != "trainset"}
+    key = run_key(context.case_function, kept)
     if inputs.trainset is context.trainset:
-        baseline_trip: TripFigures = trip
+        baseline_trip = cache.keep_trip(key, trip)
     else:
-        kept = {p: v for p, v in overrides.items() if p.split(".", 1)[0] != "trainset"}
         base_inputs = CaseInputs(context.trainset, inputs.corridor, inputs.economics, inputs.options)
-        baseline_trip = trip_from_run(dict(cache.run(context.case_function, base_inputs, kept)), context.trainset)
+        baseline_trip = cache.baseline_trip(key, lambda: trip_from_run(
+            dict(cache.run(context.case_function, base_inputs, kept)), context.trainset))
     sensitivity = any(_under(p, f"{COST_ROOT}.sensitivity") for p in context.outputs)
     cost = trainset_cost(inputs.trainset, inputs.corridor, inputs.economics, trip, baseline_trip,
                          with_sensitivity=sensitivity)
@@ -640,24 +663,61 @@ def _under(path: str, prefix: str) -> bool:
     return path == prefix or path.startswith(prefix + ".")
 
 
-def run_case(context: SweepContext, case: Case, cache: CaseCache | None = None) -> dict[str, Any]:
-    """One case's journal record: its id, index, overrides and either its outputs or its error."""
-    start = time.perf_counter()
-    record: dict[str, Any] = {"id": case.id, "index": case.index, "overrides": case.overrides}
-    cache = cache or CaseCache()
+@dataclass
+class _Started:
+    """A case of a chunk whose run is done (or failed) and whose costs and outputs are still to come."""
+
+    case: Case
+    record: dict[str, Any]
+    inputs: CaseInputs | None = None
+    results: Mapping[str, Any] | None = None
+
+
+def _failed(record: dict[str, Any], exc: Exception) -> None:
+    """Record a case's error: the model's refusal (``input``) or anything else (``internal``)."""
+    if isinstance(exc, InputError):
+        record.update(outputs=None, error="; ".join(str(p) for p in exc.problems), error_kind="input")
+    else:
+        record.update(outputs=None, error=f"{type(exc).__name__}: {exc}", error_kind="internal")
+
+
+def _start(context: SweepContext, case: Case, cache: CaseCache) -> _Started:
+    """A case's validated inputs and the case function's results (its run), or the error they raised."""
+    begin = time.perf_counter()
+    started = _Started(case, {"id": case.id, "index": case.index, "overrides": case.overrides})
     try:
-        inputs = case_inputs(context, case.overrides, cache)
-        results = cache.run(context.case_function, inputs, case.overrides)
+        started.inputs = case_inputs(context, case.overrides, cache)
+        started.results = cache.run(context.case_function, started.inputs, case.overrides)
+    except Exception as exc:  # a failing case is recorded and the sweep goes on
+        _failed(started.record, exc)
+    started.record["elapsed_s"] = time.perf_counter() - begin
+    return started
+
+
+def _finish(context: SweepContext, started: _Started, cache: CaseCache) -> dict[str, Any]:
+    """The journal record of a started case: its costs (if asked for) and outputs, or its error."""
+    record = started.record
+    if started.results is None:
+        return record
+    begin = time.perf_counter()
+    try:
+        results = started.results
         if any(p.split(".", 1)[0] == COST_ROOT for p in context.outputs):
-            results = {**results, COST_ROOT: case_cost(context, inputs, case.overrides, results, cache)}
+            results = {**results, COST_ROOT: case_cost(context, started.inputs, started.case.overrides, results,
+                                                        cache)}
         record["outputs"] = {path: pick(results, path) for path in context.outputs}
         record["error"] = None
-    except InputError as exc:
-        record.update(outputs=None, error="; ".join(str(p) for p in exc.problems), error_kind="input")
     except Exception as exc:  # a failing case is recorded and the sweep goes on
-        record.update(outputs=None, error=f"{type(exc).__name__}: {exc}", error_kind="internal")
-    record["elapsed_s"] = time.perf_counter() - start
+        _failed(record, exc)
+    record["elapsed_s"] += time.perf_counter() - begin
     return record
+
+
+def run_case(context: SweepContext, case: Case, cache: CaseCache | None = None) -> dict[str, Any]:
+    """One case's journal record: its id, index, overrides, either its outputs or its error, and the time it
+    took (``elapsed_s`` [s])."""
+    cache = cache or CaseCache()
+    return _finish(context, _start(context, case, cache), cache)
 
 
 _local = threading.local()
@@ -679,7 +739,13 @@ def chunk_cache(context: SweepContext) -> CaseCache:
 
 
 def run_chunk(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:
-    """The records of several cases, run one after the other in this process (the unit of parallel work)."""
+    """The records of several cases, run one after the other in this process (the unit of parallel work).
+
+    Every case's run comes before any case's costs: the worker that runs the baseline case shares the
+    baseline's trip as soon as it has it, and the other workers, busy with their own cases' runs meanwhile,
+    find it shared when their first costs need it (:meth:`CaseCache.baseline_trip`) rather than running the
+    baseline again.
+    """
     cache = chunk_cache(context)
-    return [run_case(context, case, cache) for case in cases]
+    return [_finish(context, started, cache) for started in [_start(context, case, cache) for case in cases]]
 

@@ -7,6 +7,10 @@ which unpickles it once and keeps it for the chunks that follow) and scattered o
 a few chunks per worker are in flight, so an interrupted sweep loses little and memory stays bounded. Workers
 pay the first-use costs (imports, the unit registry, the compiled kernels) before their first case
 (:mod:`ipeep.sweep.preload`). Dask is imported only when a Dask executor is made.
+
+The workers of a local pool can also hand each other small results of a sweep through the parent
+(:func:`share`, :func:`shared`), e.g. the baseline's trip that every case's cost compares with, so that a
+worker need not compute again what another has just computed.
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ import pickle
 import secrets
 import signal
 import time
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -138,12 +143,70 @@ _received: dict[str, Any] = {}
 """The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
 
 
+class _Inbox:
+    """A pool worker's end of its pipe: the parent's messages in the order sent, except the answers to the
+    worker's own questions (:func:`shared`), which are taken out of turn while the messages before them wait."""
+
+    def __init__(self, conn: Any):
+        self.conn = conn
+        self.held: deque[Any] = deque()
+
+    def next(self) -> Any:
+        """The next message for the worker's loop (raises EOFError or OSError once the parent is gone)."""
+        return self.held.popleft() if self.held else self.conn.recv()
+
+    def ask(self, question: tuple[Any, ...]) -> Any:
+        """Send ``question`` and return the parent's answer; None if the parent stops the worker (or is gone)
+        first. Each message read is either the answer or kept for :meth:`next`, so this ends with the parent's
+        next message of either kind."""
+        try:
+            self.conn.send(question)
+            while True:
+                message = self.conn.recv()
+                if isinstance(message, tuple) and message[:1] == ("shared",):
+                    return message[1]
+                self.held.append(message)
+                if message is None:
+                    return None
+        except (EOFError, OSError):
+            return None
+
+
+_inbox: _Inbox | None = None
+"""This process's pipe to its parent while it serves a :class:`PoolExecutor` (None elsewhere)."""
+_sweep = ""
+"""The token of the sweep whose chunk this worker runs (what :func:`share` and :func:`shared` are about)."""
+
+
+def share(key: str, value: Any) -> None:
+    """Offer ``value`` under ``key`` to the other workers of this sweep, through the parent.
+
+    Only in a worker of a local pool; elsewhere (in-process, Dask) nothing is sent, as every chunk of an
+    in-process sweep already shares one process. The first value shared under a key is kept for the rest of the
+    sweep; the parent drops them all when the sweep ends. ``value`` must be small and picklable, and must not
+    depend on which worker computed it.
+    """
+    if _inbox is not None:
+        _inbox.conn.send(("share", _sweep, key, value))
+
+
+def shared(key: str) -> Any:
+    """What another worker of this sweep has shared under ``key`` so far (:func:`share`), else None.
+
+    Asking costs one message each way (tens of microseconds); the parent answers at once and never waits for a
+    value still being computed. None outside a worker of a local pool.
+    """
+    return None if _inbox is None else _inbox.ask(("ask", _sweep, key))
+
+
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
     """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
+    global _sweep
     if shipped.token not in _received:
         context = pickle.loads(shipped.payload)
         _received.clear()
         _received[shipped.token] = context
+    _sweep = shipped.token
     return fn(_received[shipped.token], chunk)
 
 
@@ -192,10 +255,12 @@ def _serve(conn: Any) -> None:
     """A pool worker's loop: run each ``(seq, fn, shipped, chunk)`` sent on ``conn`` and send back ``(seq, ok,
     result or exception)``, until ``None`` or the parent's end of the pipe closes. Interrupts from the terminal
     are left to the parent (it stops the pool)."""
+    global _inbox
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _inbox = inbox = _Inbox(conn)
     while True:
         try:
-            message = conn.recv()
+            message = inbox.next()
         except (EOFError, OSError):
             return
         if message is None:
@@ -238,6 +303,11 @@ class PoolExecutor(Executor):
     this machine (about 260 us through ``concurrent.futures``' queues and threads). Each worker gets the sweep's
     context bytes with its first chunk of the sweep only (:class:`Shipped`).
 
+    A worker may also send what it shares with the others (:func:`share`) and ask for what they shared
+    (:func:`shared`): the parent keeps the first value under each key for the sweep (``("share", token, key,
+    value)``) and answers each question at once (``("ask", token, key)`` -> ``("shared", value or None)``); a
+    message of an earlier sweep finds nothing and changes nothing.
+
     A worker that stops before it answers breaks the pool: the sweep raises :class:`PoolError` (the cases
     journaled so far are kept) and so does every later sweep on this pool.
     """
@@ -258,6 +328,8 @@ class PoolExecutor(Executor):
         self._pool: list[_Worker] = []
         self._broken: str | None = None
         self._seq = itertools.count()
+        self._sweep = ""
+        self._shared: dict[str, Any] = {}
 
     def _start(self) -> list[_Worker]:
         if self._broken is not None:
@@ -284,12 +356,22 @@ class PoolExecutor(Executor):
         except OSError:
             raise self._lost(worker) from None
 
-    def _receive(self, worker: _Worker) -> tuple[int, bool, Any]:
-        """The next answer of ``worker``; a worker gone quiet breaks the pool."""
+    def _receive(self, worker: _Worker) -> tuple[int, bool, Any] | None:
+        """The next answer of ``worker``, or None for a message it shares or a question it asks (dealt with
+        here); a worker gone quiet breaks the pool."""
         try:
-            seq, ok, value = worker.conn.recv()
+            message = worker.conn.recv()
         except (EOFError, OSError):
             raise self._lost(worker) from None
+        if isinstance(message[0], str):
+            tag, sweep, key, *value = message
+            current = sweep == self._sweep
+            if tag == "share" and current:
+                self._shared.setdefault(key, value[0])
+            elif tag == "ask":
+                self._send(worker, ("shared", self._shared.get(key) if current else None))
+            return None
+        seq, ok, value = message
         worker.in_flight.discard(seq)
         return seq, ok, value
 
@@ -304,6 +386,7 @@ class PoolExecutor(Executor):
         pool = self._start()
         shipped = Shipped.of(context)
         light = Shipped(shipped.token, b"")
+        self._sweep, self._shared = shipped.token, {}
         mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)
         left = True  # chunks not yet sent
 
@@ -327,7 +410,10 @@ class PoolExecutor(Executor):
             busy = {w.conn: w for w in pool if w.in_flight}
             for conn in wait(list(busy)):
                 worker = busy[conn]
-                seq, ok, value = self._receive(worker)
+                answer = self._receive(worker)
+                if answer is None:
+                    continue
+                seq, ok, value = answer
                 fill(worker)  # before the caller gets the answer: journaling it takes a while (fsync)
                 if seq not in mine:
                     continue  # the answer to a chunk of a sweep its caller stopped reading

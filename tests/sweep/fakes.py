@@ -96,3 +96,28 @@ def chunk_echo(context: object, chunk: list) -> list:
             continue
         out.append({**item, "pid": os.getpid(), "context": context})
     return out
+
+
+def counted_base_run(inputs: CaseInputs) -> dict:
+    """:func:`pid_run` that adds a line to the file the corridor is named after each time it runs the base train
+    (no ``max_acceleration`` of its own), and takes 0.2 s over any other train."""
+    if inputs.trainset.operation.max_acceleration is None:
+        with open(inputs.corridor.name, "a") as fh:
+            fh.write(f"{os.getpid()}\n")
+    else:
+        time.sleep(0.2)
+    return pid_run(inputs)
+
+
+def chunk_share(context: object, chunk: list) -> list:
+    """A chunk function: for each item, after ``item["sleep"]`` seconds, share ``item["value"]`` under
+    ``item["share"]`` and answer what is shared under ``item["ask"]`` (``got``), with the worker's process id."""
+    from ipeep.sweep.executors import share, shared
+
+    out = []
+    for item in chunk:
+        time.sleep(item.get("sleep", 0.0))
+        if "share" in item:
+            share(item["share"], item["value"])
+        out.append({**item, "got": shared(item["ask"]) if "ask" in item else None, "pid": os.getpid()})
+    return out

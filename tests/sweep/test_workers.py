@@ -17,7 +17,16 @@ from ipeep.sweep.executors import InProcessExecutor, PoolExecutor, Shipped, call
 from ipeep.sweep.plan import load_plan
 from ipeep.sweep.runner import run_sweep
 from tests.conftest import CORRIDOR
-from tests.sweep.fakes import chunk_echo, fake_run, late_baseline_run, pid_run, stamped_run, worker_state
+from tests.sweep.fakes import (
+    chunk_echo,
+    chunk_share,
+    counted_base_run,
+    fake_run,
+    late_baseline_run,
+    pid_run,
+    stamped_run,
+    worker_state,
+)
 
 
 def echo(context: object, chunk: list) -> list:
@@ -178,6 +187,79 @@ def test_the_other_chunks_run_beside_the_baseline_and_are_journaled_after_it(wri
     assert baseline_end < result.rows[0][started] + 10.0
     records = [e for e in map(json.loads, result.journal.read_text().splitlines()[1:]) if e["type"] == "case"]
     assert [r["id"] for r in records][0] == result.rows[0][0]
+
+
+def test_the_baseline_runs_once_on_a_pool_and_its_trip_reaches_the_other_worker(write_plan, base_dir):
+    """Every case's cost compares with the baseline's trip: the worker that runs the baseline case shares it, and
+    the other worker, busy with its own cases' runs meanwhile, takes it rather than running the baseline again.
+    The costs are those of the sweep in-process."""
+    counted = base_dir / "baseline-runs"
+    service = {"trains_per_day": 10, "annual_patronage": 1e6, "average_trip_length": "20 mi"}
+    (base_dir / "counted.yaml").write_text(yaml.safe_dump({**CORRIDOR, "name": str(counted), "service": service}))
+    plan = write_plan([{"path": "trainset.operation.max_acceleration",
+                        "values": ["0.5 mph/s", "0.7 mph/s", "1 mph/s"]}],
+                      outputs=["cost.fleet.units_per_train", "cost.patronage.baseline_time_s", "process.pid"])
+    doc = yaml.safe_load(plan.read_text())
+    doc["base"]["corridor"] = "counted.yaml"
+    plan.write_text(yaml.safe_dump(doc))
+    with PoolExecutor(2) as pool:  # chunks of one: the baseline and one case on each worker, two cases on the other
+        result = run_sweep(plan, base_dir / "pool.csv", executor=pool, case_function=counted_base_run, chunk_size=1)
+    pids = [r[result.columns.index("process.pid")] for r in result.rows]
+    assert result.computed == 4 and result.failed == 0 and len(set(pids)) == 2
+    assert len(counted.read_text().splitlines()) == 1
+    counted.unlink()
+    alone = run_sweep(plan, base_dir / "alone.csv", executor=InProcessExecutor(), case_function=counted_base_run)
+    assert [r[2:4] for r in alone.rows] == [r[2:4] for r in result.rows]
+    assert len(counted.read_text().splitlines()) == 1
+
+
+def test_workers_share_through_the_parent_for_one_sweep_only():
+    """What a worker shares reaches the others' questions in the same sweep; a question of another key, of a
+    later sweep on the pool, or outside a pool finds nothing; a sweep abandoned while its workers ask leaves the
+    pool working and stops promptly when the pool closes."""
+    from ipeep.sweep.executors import shared
+
+    with PoolExecutor(1) as pool:
+        chunks = [[{"share": "k", "value": 3}], [{"ask": "k"}, {"ask": "other"}]]
+        got = [r["got"] for c in pool.map_unordered(chunk_share, None, chunks) for r in c]
+        assert got == [None, 3, None]
+        assert [r["got"] for c in pool.map_unordered(chunk_share, None, [[{"ask": "k"}]]) for r in c] == [None]
+        first = pool.map_unordered(chunk_share, None, [[{"sleep": 0.05, "ask": "k"}] for _ in range(4)])
+        next(first)
+        first.close()  # a question and a chunk still in flight
+        chunks = [[{"share": "k", "value": 4}], [{"ask": "k"}]]
+        assert [r["got"] for c in pool.map_unordered(chunk_share, None, chunks) for r in c] == [None, 4]
+    assert shared("k") is None
+    pool = PoolExecutor(2)
+    asking = pool.map_unordered(chunk_share, None, [[{"sleep": 0.3, "ask": "k"}] for _ in range(4)])
+    next(asking)
+    processes = [w.process for w in pool._pool]
+    pool.close(timeout_s=5.0)
+    assert processes and not any(p.is_alive() for p in processes)
+
+
+def test_a_worker_s_question_sets_aside_the_parent_s_messages_before_its_answer():
+    from ipeep.sweep.executors import _Inbox
+
+    class Pipe:
+        def __init__(self, incoming):
+            self.incoming, self.sent = list(incoming), []
+
+        def send(self, message):
+            self.sent.append(message)
+
+        def recv(self):
+            if not self.incoming:
+                raise EOFError
+            return self.incoming.pop(0)
+
+    inbox = _Inbox(Pipe([(1, "chunk"), ("shared", 7), (2, "chunk")]))
+    assert inbox.ask(("ask", "t", "k")) == 7 and inbox.conn.sent == [("ask", "t", "k")]
+    assert [inbox.next(), inbox.next()] == [(1, "chunk"), (2, "chunk")]
+    stopping = _Inbox(Pipe([(3, "chunk"), None, ("shared", 8)]))
+    assert stopping.ask(("ask", "t", "k")) is None  # the pool stops: the worker goes on alone
+    assert [stopping.next(), stopping.next()] == [(3, "chunk"), None]
+    assert _Inbox(Pipe([])).ask(("ask", "t", "k")) is None  # the parent is gone
 
 
 def test_workers_get_the_study_trainsets_only_when_an_axis_chooses_the_trainset(tmp_path):
