@@ -45,6 +45,9 @@ MIN_CHUNK = 2
 its pipe messages (about 40 us of CPU, :class:`PoolExecutor`) and a journal append with its fsync (about 0.1 ms);
 a smaller plan runs in chunks of one case, spread over every worker. (Chunks of one and of two cases measured
 within noise of each other on the bundled NEC plan.)"""
+MAX_SHARED = 64
+"""Values the workers of one sweep may share with each other (:func:`share`); beyond, each computes its own. A
+forwarded value waits in a busy worker's pipe, whose buffer (64 KB on Linux) this keeps clear of."""
 CLOSE_TIMEOUT_S = 60.0
 """How long :meth:`PoolExecutor.close` lets its workers finish the chunks they hold before it terminates them [s]."""
 MAX_WORKERS_PER_CPU = 4
@@ -144,32 +147,47 @@ _received: dict[str, Any] = {}
 
 
 class _Inbox:
-    """A pool worker's end of its pipe: the parent's messages in the order sent, except the answers to the
-    worker's own questions (:func:`shared`), which are taken out of turn while the messages before them wait."""
+    """A pool worker's end of its pipe: the parent's chunks (and its None) in the order sent, with what the other
+    workers of the sweep shared (``("shared", token, key, value)``, forwarded by the parent) set aside as it
+    arrives, for :func:`shared`."""
 
     def __init__(self, conn: Any):
         self.conn = conn
         self.held: deque[Any] = deque()
+        self.known: dict[str, Any] = {}
+        self.token = ""
+        """The sweep whose shared values :attr:`known` holds (a value of another sweep replaces them all)."""
+
+    def _keep(self, message: Any) -> bool:
+        """Set aside a shared value (True), or say that ``message`` is for the worker's loop (False)."""
+        if not (isinstance(message, tuple) and message[:1] == ("shared",)):
+            return False
+        _, token, key, value = message
+        if token != self.token:
+            self.token, self.known = token, {}
+        if len(self.known) < MAX_SHARED:
+            self.known[key] = value
+        return True
 
     def next(self) -> Any:
-        """The next message for the worker's loop (raises EOFError or OSError once the parent is gone)."""
-        return self.held.popleft() if self.held else self.conn.recv()
+        """The next chunk (or None) for the worker's loop; raises EOFError or OSError once the parent is gone."""
+        while True:
+            message = self.held.popleft() if self.held else self.conn.recv()
+            if not self._keep(message):
+                return message
 
-    def ask(self, question: tuple[Any, ...]) -> Any:
-        """Send ``question`` and return the parent's answer; None if the parent stops the worker (or is gone)
-        first. Each message read is either the answer or kept for :meth:`next`, so this ends with the parent's
-        next message of either kind."""
+    def shared(self, token: str, key: str) -> Any:
+        """What was shared under ``key`` in sweep ``token`` and has arrived by now, else None; never waits.
+        Messages already in the pipe are read (at most the few the parent has sent), chunks kept for
+        :meth:`next`."""
         try:
-            self.conn.send(question)
-            while True:
+            while self.conn.poll(0):
                 message = self.conn.recv()
-                if isinstance(message, tuple) and message[:1] == ("shared",):
-                    return message[1]
-                self.held.append(message)
-                if message is None:
-                    return None
-        except (EOFError, OSError):
-            return None
+                if not self._keep(message):
+                    self.held.append(message)
+        except (EOFError, OSError):  # the parent is gone: the worker's loop will find out
+            pass
+        return self.known.get(key) if token == self.token else None
 
 
 _inbox: _Inbox | None = None
@@ -179,24 +197,22 @@ _sweep = ""
 
 
 def share(key: str, value: Any) -> None:
-    """Offer ``value`` under ``key`` to the other workers of this sweep, through the parent.
+    """Offer ``value`` under ``key`` to the other workers of this sweep: the parent forwards it to them at once.
 
     Only in a worker of a local pool; elsewhere (in-process, Dask) nothing is sent, as every chunk of an
-    in-process sweep already shares one process. The first value shared under a key is kept for the rest of the
-    sweep; the parent drops them all when the sweep ends. ``value`` must be small and picklable, and must not
-    depend on which worker computed it.
+    in-process sweep already shares one process. The first value shared under a key counts, and at most
+    :data:`MAX_SHARED` keys per sweep. ``value`` must be small and picklable, and must not depend on which
+    worker computed it.
     """
     if _inbox is not None:
         _inbox.conn.send(("share", _sweep, key, value))
 
 
 def shared(key: str) -> Any:
-    """What another worker of this sweep has shared under ``key`` so far (:func:`share`), else None.
-
-    Asking costs one message each way (tens of microseconds); the parent answers at once and never waits for a
-    value still being computed. None outside a worker of a local pool.
-    """
-    return None if _inbox is None else _inbox.ask(("ask", _sweep, key))
+    """What another worker of this sweep has shared under ``key`` (:func:`share`) and has reached this one, else
+    None (always None outside a worker of a local pool). It never waits: a value still being computed elsewhere
+    is None here."""
+    return None if _inbox is None else _inbox.shared(_sweep, key)
 
 
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
@@ -303,10 +319,10 @@ class PoolExecutor(Executor):
     this machine (about 260 us through ``concurrent.futures``' queues and threads). Each worker gets the sweep's
     context bytes with its first chunk of the sweep only (:class:`Shipped`).
 
-    A worker may also send what it shares with the others (:func:`share`) and ask for what they shared
-    (:func:`shared`): the parent keeps the first value under each key for the sweep (``("share", token, key,
-    value)``) and answers each question at once (``("ask", token, key)`` -> ``("shared", value or None)``); a
-    message of an earlier sweep finds nothing and changes nothing.
+    A worker may also send a value it shares with the others (:func:`share`, ``("share", token, key, value)``):
+    the parent forwards the first value of each key, up to :data:`MAX_SHARED` keys per sweep, to every other
+    worker at once (``("shared", token, key, value)``), where :func:`shared` finds it without a round trip. A
+    value of an earlier sweep is not forwarded.
 
     A worker that stops before it answers breaks the pool: the sweep raises :class:`PoolError` (the cases
     journaled so far are kept) and so does every later sweep on this pool.
@@ -329,7 +345,7 @@ class PoolExecutor(Executor):
         self._broken: str | None = None
         self._seq = itertools.count()
         self._sweep = ""
-        self._shared: dict[str, Any] = {}
+        self._shared: set[str] = set()
 
     def _start(self) -> list[_Worker]:
         if self._broken is not None:
@@ -357,19 +373,19 @@ class PoolExecutor(Executor):
             raise self._lost(worker) from None
 
     def _receive(self, worker: _Worker) -> tuple[int, bool, Any] | None:
-        """The next answer of ``worker``, or None for a message it shares or a question it asks (dealt with
-        here); a worker gone quiet breaks the pool."""
+        """The next answer of ``worker``, or None for a value it shares (forwarded here to the other workers);
+        a worker gone quiet breaks the pool."""
         try:
             message = worker.conn.recv()
         except (EOFError, OSError):
             raise self._lost(worker) from None
-        if isinstance(message[0], str):
-            tag, sweep, key, *value = message
-            current = sweep == self._sweep
-            if tag == "share" and current:
-                self._shared.setdefault(key, value[0])
-            elif tag == "ask":
-                self._send(worker, ("shared", self._shared.get(key) if current else None))
+        if message[0] == "share":
+            _, sweep, key, value = message
+            if sweep == self._sweep and key not in self._shared and len(self._shared) < MAX_SHARED:
+                self._shared.add(key)
+                for other in self._pool:
+                    if other is not worker:
+                        self._send(other, ("shared", sweep, key, value))
             return None
         seq, ok, value = message
         worker.in_flight.discard(seq)
@@ -386,7 +402,7 @@ class PoolExecutor(Executor):
         pool = self._start()
         shipped = Shipped.of(context)
         light = Shipped(shipped.token, b"")
-        self._sweep, self._shared = shipped.token, {}
+        self._sweep, self._shared = shipped.token, set()
         mine: set[int] = set()  # this sweep's chunks in flight (a worker may still owe one of an abandoned sweep)
         left = True  # chunks not yet sent
 

@@ -214,52 +214,52 @@ def test_the_baseline_runs_once_on_a_pool_and_its_trip_reaches_the_other_worker(
 
 
 def test_workers_share_through_the_parent_for_one_sweep_only():
-    """What a worker shares reaches the others' questions in the same sweep; a question of another key, of a
-    later sweep on the pool, or outside a pool finds nothing; a sweep abandoned while its workers ask leaves the
-    pool working and stops promptly when the pool closes."""
+    """What a worker shares reaches the other worker, which finds it without asking; another key, a later sweep
+    on the pool, or a process outside a pool finds nothing, and a sweep abandoned midway leaves the pool
+    working."""
     from ipeep.sweep.executors import shared
 
-    with PoolExecutor(1) as pool:
-        chunks = [[{"share": "k", "value": 3}], [{"ask": "k"}, {"ask": "other"}]]
-        got = [r["got"] for c in pool.map_unordered(chunk_share, None, chunks) for r in c]
-        assert got == [None, 3, None]
-        assert [r["got"] for c in pool.map_unordered(chunk_share, None, [[{"ask": "k"}]]) for r in c] == [None]
-        first = pool.map_unordered(chunk_share, None, [[{"sleep": 0.05, "ask": "k"}] for _ in range(4)])
+    with PoolExecutor(2) as pool:  # the first worker gets the first two chunks, the second the third
+        chunks = [[{"share": "k", "value": 3}], [{"n": 1}], [{"sleep": 0.3, "ask": "k"}, {"ask": "other"}]]
+        got = {(r.get("n"), r.get("ask")): (r["got"], r["pid"]) for c in pool.map_unordered(chunk_share, None, chunks)
+               for r in c}
+        assert got[None, "k"][0] == 3 and got[None, "other"][0] is None
+        assert got[None, "k"][1] != got[1, None][1]  # asked on the other worker
+        later = [[{"n": 1}], [{"n": 2}], [{"sleep": 0.3, "ask": "k"}]]
+        assert [r["got"] for c in pool.map_unordered(chunk_share, None, later) for r in c] == [None] * 3
+        first = pool.map_unordered(chunk_share, None, [[{"sleep": 0.05, "share": "j", "value": 1}]
+                                                       for _ in range(6)])
         next(first)
-        first.close()  # a question and a chunk still in flight
-        chunks = [[{"share": "k", "value": 4}], [{"ask": "k"}]]
-        assert [r["got"] for c in pool.map_unordered(chunk_share, None, chunks) for r in c] == [None, 4]
+        first.close()  # shares and chunks still in flight, whose values the next sweep does not see
+        again = [[{"sleep": 0.3, "ask": "j"}] for _ in range(4)]
+        assert [r["got"] for c in pool.map_unordered(chunk_share, None, again) for r in c] == [None] * 4
     assert shared("k") is None
-    pool = PoolExecutor(2)
-    asking = pool.map_unordered(chunk_share, None, [[{"sleep": 0.3, "ask": "k"}] for _ in range(4)])
-    next(asking)
-    processes = [w.process for w in pool._pool]
-    pool.close(timeout_s=5.0)
-    assert processes and not any(p.is_alive() for p in processes)
 
 
-def test_a_worker_s_question_sets_aside_the_parent_s_messages_before_its_answer():
-    from ipeep.sweep.executors import _Inbox
+def test_a_worker_sets_aside_what_others_shared_and_keeps_the_parent_s_chunks_in_order():
+    from ipeep.sweep.executors import MAX_SHARED, _Inbox
 
     class Pipe:
         def __init__(self, incoming):
-            self.incoming, self.sent = list(incoming), []
+            self.incoming = list(incoming)
 
-        def send(self, message):
-            self.sent.append(message)
+        def poll(self, timeout):
+            return bool(self.incoming)
 
         def recv(self):
             if not self.incoming:
                 raise EOFError
             return self.incoming.pop(0)
 
-    inbox = _Inbox(Pipe([(1, "chunk"), ("shared", 7), (2, "chunk")]))
-    assert inbox.ask(("ask", "t", "k")) == 7 and inbox.conn.sent == [("ask", "t", "k")]
-    assert [inbox.next(), inbox.next()] == [(1, "chunk"), (2, "chunk")]
-    stopping = _Inbox(Pipe([(3, "chunk"), None, ("shared", 8)]))
-    assert stopping.ask(("ask", "t", "k")) is None  # the pool stops: the worker goes on alone
-    assert [stopping.next(), stopping.next()] == [(3, "chunk"), None]
-    assert _Inbox(Pipe([])).ask(("ask", "t", "k")) is None  # the parent is gone
+    inbox = _Inbox(Pipe([(1, "chunk"), ("shared", "t", "k", 7), None]))
+    assert inbox.shared("t", "k") == 7 and inbox.shared("t", "j") is None and inbox.shared("u", "k") is None
+    assert [inbox.next(), inbox.next()] == [(1, "chunk"), None]
+    later = _Inbox(Pipe([("shared", "t", "k", 7), (2, "chunk"), ("shared", "u", "k", 8), (3, "chunk")]))
+    assert later.next() == (2, "chunk") and later.next() == (3, "chunk")
+    assert later.shared("u", "k") == 8 and later.shared("t", "k") is None  # a new sweep's value replaces the old
+    many = _Inbox(Pipe([("shared", "t", str(i), i) for i in range(MAX_SHARED + 5)]))
+    assert many.shared("t", str(MAX_SHARED - 1)) == MAX_SHARED - 1 and many.shared("t", str(MAX_SHARED)) is None
+    assert _Inbox(Pipe([])).shared("t", "k") is None
 
 
 def test_workers_get_the_study_trainsets_only_when_an_axis_chooses_the_trainset(tmp_path):
