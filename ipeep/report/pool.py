@@ -36,7 +36,8 @@ of figures."""
 POLL_S = 0.25
 """How often [s] the main process checks that the pool is alive while it waits for a figure."""
 STOP_S = 10.0
-"""How long [s] closing the pool waits for its processes to end before stopping them."""
+"""How long [s] closing the pool waits for its processes to end before stopping them, and for its thread that
+receives the figures to hand over the last ones."""
 WATCH_S = 0.5
 """How often [s] a pool's process that waits checks that its parent is alive, where the pipe from the parent
 alone cannot tell (a copy of its write end held by another process the parent forked); a check is a system call
@@ -257,12 +258,20 @@ class FigurePool:
         if stopped:  # a process stopped while sending may hold a queue's lock: the queues are abandoned
             self._cancelled.set()
             self._first.terminate()
-            self._first.join()
+            self._first.join(STOP_S)
+            if self._first.is_alive():  # its SIGTERM handler did not run: SIGKILL cannot be caught
+                self._first.kill()
+                self._first.join()
         self._closed.set()
         if self._receiver is not None:
             if not stopped:
                 self._results.put((None, None, None))
-            self._receiver.join()
+            # a process killed while it wrote a result leaves the receiver reading a message that never ends:
+            # it is a daemon thread, left behind, and the queues are abandoned
+            self._receiver.join(STOP_S)
+            if self._receiver.is_alive():
+                self._cancelled.set()
+                stopped = True
         self._fail_all(RuntimeError("the figure pool is closed"))
         for q in (self._jobs, self._results):
             if stopped:

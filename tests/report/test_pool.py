@@ -236,3 +236,35 @@ def test_a_worker_whose_first_process_is_gone_does_not_wait_for_ever_to_send(tmp
     finally:
         _kill_all(workers | {first, main_pid})
         main.wait(10)
+
+
+def test_closing_does_not_wait_for_ever_on_a_result_that_never_ends(monkeypatch):
+    """A pool process killed while it writes a figure into the pipe leaves the main process's receiver reading a
+    message that never ends; closing the pool waits for it :data:`STOP_S` at most, then leaves it."""
+    import threading
+
+    from ipeep.report import pool as pool_module
+
+    class Stuck:
+        """The results queue, whose reads never return (a message cut off midway)."""
+
+        def __init__(self, queue):
+            self.queue = queue
+
+        def get(self, timeout=None):
+            threading.Event().wait()
+
+        def __getattr__(self, name):
+            return getattr(self.queue, name)
+
+    monkeypatch.setattr(pool_module, "STOP_S", 1.0)
+    pool = FigurePool("time", workers=1)
+    assert pool.render("sleep", 0.0).result(timeout=30) is None
+    waiting = pool.render("sleep", 3.0)
+    pool._results = Stuck(pool._results)
+    time.sleep(2 * pool_module.POLL_S)  # the receiver's next read is the stuck one
+    t0 = time.perf_counter()
+    pool.close()
+    assert time.perf_counter() - t0 < 5.0 and not pool._first.is_alive()
+    with pytest.raises(RuntimeError, match="figure pool is closed"):
+        waiting.result(timeout=1)
