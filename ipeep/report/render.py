@@ -99,7 +99,12 @@ def _md_table(table) -> list[str]:
 
 
 REPORT_FILES = ("report.html", "report.md", "report.json", "report.xlsx")
-"""The report's files besides its figures (``figures/<name>.png``)."""
+"""The report's files besides its figures (:func:`figure_file`)."""
+
+
+def figure_file(name: str) -> str:
+    """The path of figure ``name`` in a report's folder: ``figures/<name>.png``."""
+    return f"figures/{name}.png"
 
 
 def write_report(doc: ReportDocument, out_dir: str | Path, *, force: bool = False) -> Path:
@@ -132,5 +137,5 @@ def write_report(doc: ReportDocument, out_dir: str | Path, *, force: bool = Fals
              "report.md": render_markdown(doc).encode("utf-8")}
     files["report.html"] = render_html(doc).encode("utf-8")
     for fig in doc.figures:
-        files[f"figures/{fig.name}.png"] = fig.png
+        files[figure_file(fig.name)] = fig.png
     return write_folder_atomic(out_dir, files, force=force)

@@ -215,6 +215,23 @@ def _unit(quantity: str, units: str) -> str:
     return display(0.0, quantity, units).split()[-1]
 
 
+FIGURE_NAMES = ("speed_distance", "energy_breakdown", "curve_speeds", "cash_flows", "curving_margins")
+"""The report's figures besides the ride figures (``ride_<k>``, one per train with ride results), each drawn
+when the review has what it shows (:func:`figure_jobs`)."""
+
+
+def figure_names(trains: int, uncertainty: bool = False) -> tuple[str, ...]:
+    """Every figure a review of ``trains`` trainsets (the baseline and its candidates) may draw, drawn or not,
+    with the candidates' ranked sensitivity figures of a review under ``uncertainty``: the names its output
+    folder is checked for before the review runs (the report has no other figure)."""
+    names = (*FIGURE_NAMES, *(f"ride_{k}" for k in range(trains)))
+    if not uncertainty:
+        return names
+    from ipeep.review.uncertainty import tornado_name
+
+    return (*names, *(tornado_name(k) for k in range(trains - 1)))
+
+
 def figure_jobs(review: Review, units: str) -> list[FigureJob]:
     """The report's figures in the order they appear, as jobs to draw (:func:`build_document`).
 

@@ -55,14 +55,15 @@ def review(
 
         from ipeep.io.output import check_output_folder, write_bytes_atomic
         from ipeep.io.study import load_study
-        from ipeep.report.render import REPORT_FILES, write_report
-        from ipeep.review.build import FigureStarter, build_document
-        from ipeep.review.process import review_study, step_count
+        from ipeep.report.render import REPORT_FILES, figure_file, write_report
+        from ipeep.review.build import FigureStarter, build_document, figure_names
+        from ipeep.review.process import review_study, step_count, train_count
 
         study_path = input_path(study if study is not None else "nec", "studies")
         loaded = load_study(study_path)
         out_dir = out if out is not None else Path(f"ipeep-review-{study_path.stem}")
-        check_output_folder(out_dir, force=force, names=REPORT_FILES)
+        drawn = figure_names(train_count(loaded, candidate), uncertainty is not None)
+        check_output_folder(out_dir, force=force, names=(*REPORT_FILES, *map(figure_file, drawn)))
         with Progress(TextColumn("{task.description:<55}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                       TimeElapsedColumn(), disable=not interactive(), transient=True) as bar:
             task = bar.add_task("reviewing", total=step_count(loaded, candidate))

@@ -529,7 +529,12 @@ def steps_until(until: str | None) -> tuple[tuple[str, Step], ...]:
     return STEPS[: labels.index(until) + 1]
 
 
+def train_count(loaded: LoadedStudy, candidates: list[str] | None = None) -> int:
+    """Number of trainsets :func:`review_study` reviews: the baseline and the candidates (those named, or the
+    study's)."""
+    return 1 + (len(candidates) if candidates else len(loaded.candidates))
+
+
 def step_count(loaded: LoadedStudy, candidates: list[str] | None = None, until: str | None = None) -> int:
     """Number of progress ticks :func:`review_study` will make."""
-    n = len(candidates) if candidates else len(loaded.candidates)
-    return (n + 1) * len(steps_until(until))
+    return train_count(loaded, candidates) * len(steps_until(until))

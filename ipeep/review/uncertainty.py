@@ -129,6 +129,11 @@ def noise_level(draws: int) -> float:
     return 2.0 / max(draws, 1) ** 0.5
 
 
+def tornado_name(index: int) -> str:
+    """The name of the ranked sensitivity figure of the ``index``-th candidate (from 0)."""
+    return f"uncertainty_tornado_{index}"
+
+
 def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure | None:
     """The ranked sensitivity chart of one candidate, drawn once at margins measured from its labels (a tight
     layout or bounding box would lay the figure out two or three times)."""
@@ -164,7 +169,7 @@ def _tornado(summary: UncertaintySummary, candidate: str, index: int) -> Figure 
         ax.grid(axis="x", alpha=0.3)
     fig.text(0.5, 0.15 / height_in, f"Spearman rank correlation with the difference (red: raises it; grey: within "
              f"±{noise:.2f}, indistinguishable from chance at this number of draws)", ha="center", fontsize=8)
-    return Figure(f"uncertainty_tornado_{index}", f"{candidate}: the inputs that drive its differences from the "
+    return Figure(tornado_name(index), f"{candidate}: the inputs that drive its differences from the "
                   "baseline (ranked sensitivity over the draws)", png_bytes(fig, dpi))
 
 

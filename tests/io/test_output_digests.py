@@ -133,6 +133,32 @@ def test_review_refuses_an_edited_report_before_any_model_runs(tmp_path, monkeyp
         assert (out / "report.md").read_bytes() == b"ipeep'sMINE\n"
 
 
+def test_review_refuses_an_edited_figure_it_would_draw_again_before_any_model_runs(tmp_path, monkeypatch):
+    """Even forced, a figure the review may draw again and that was changed since ipeep wrote it is refused
+    before the review runs; a changed figure it cannot draw (a ride figure of a train the study does not have)
+    is left beside the report."""
+    from ipeep.cli import app
+    from ipeep.report.render import REPORT_FILES
+
+    class Ran(Exception):
+        pass
+
+    def review(*a, **k):
+        raise Ran
+
+    monkeypatch.setattr("ipeep.review.process.review_study", review)
+    figures = {f"figures/{name}.png": b"png" for name in ("speed_distance", "ride_1", "ride_9")}
+    out = write_folder_atomic(tmp_path / "r1", {**{name: b"ipeep's" for name in REPORT_FILES}, **figures})
+    (out / "figures/ride_1.png").write_bytes(b"my figure")
+    result = CliRunner().invoke(app, ["review", "la-san-diego", "-o", str(out), "--force"])
+    said = " ".join(result.output.replace("│", " ").split())
+    assert result.exit_code == 2 and "figures/ride_1.png, changed since ipeep wrote it" in said, result.output
+    (out / "figures/ride_1.png").write_bytes(b"png")
+    (out / "figures/ride_9.png").write_bytes(b"my figure")
+    result = CliRunner().invoke(app, ["review", "la-san-diego", "-o", str(out), "--force"])
+    assert "internal error: Ran" in result.output  # the review started (and stopped here)
+
+
 def test_sweep_refuses_an_edited_summary_before_any_case_runs(tmp_path, monkeypatch):
     from ipeep.cli import app
     from ipeep.data import path as bundled

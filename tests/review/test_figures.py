@@ -112,3 +112,20 @@ def test_a_figure_process_draws_every_job_without_importing_the_models():
         real = (list(job.source), *job.args[1:]) if job.draw != "ride_bands" else job.source
         assert np.array_equal(_pixels(getattr(figures, job.draw)(*job.args)),
                               _pixels(getattr(figures, job.draw)(*real))), job.name
+
+
+def test_every_figure_of_a_review_is_among_the_names_its_folder_is_checked_for():
+    """The output folder is checked before the review for every figure it may draw (``figure_names``): each
+    bundled study's figures are among them, and so are all of the NEC study's kinds."""
+    from ipeep.review.build import FIGURE_NAMES, figure_jobs, figure_names
+    from ipeep.review.process import train_count
+    from tests.review.conftest import review_of
+
+    drawn = set()
+    for study in ("studies/nec.yaml", "studies/la-san-diego.yaml"):
+        loaded, review, _ = review_of(study)
+        names = [job.name for job in figure_jobs(review, "us")]
+        assert len(review.trains) == train_count(loaded)
+        assert set(names) <= set(figure_names(train_count(loaded))), names
+        drawn |= set(names)
+    assert set(FIGURE_NAMES) <= drawn

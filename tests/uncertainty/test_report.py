@@ -83,6 +83,10 @@ def test_section_has_tables_and_a_tornado_per_candidate(reviewed):
     html = (out / "report.html").read_text()
     assert "How sure is each verdict" in html and "Uncertain inputs and their ranges" in html
     assert (out / "figures" / "uncertainty_tornado_0.png").stat().st_size > 10_000
+    from ipeep.review.build import figure_names  # what the output folder is checked for before the review
+
+    drawn = {p.stem for p in (out / "figures").glob("*.png")}
+    assert "uncertainty_tornado_0" in drawn and drawn <= set(figure_names(2, uncertainty=True))
     md = (out / "report.md").read_text()
     assert "P(better/similar/worse)" in md and "Spearman rho" in md
 
