@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from ipeep.errors import InputError
 from ipeep.units import Force, Ratio, Speed
@@ -33,6 +33,17 @@ Efficiency = Annotated[Ratio, Field(gt=0, le=1, description="an efficiency, in (
 """An efficiency: a fraction in (0, 1] (0 would divide by zero, above 1 would create energy)."""
 Fraction = Annotated[Ratio, Field(ge=0, le=1)]
 """A fraction of a whole, in [0, 1]."""
+
+
+def _named(text: str) -> str:
+    if not text.strip():
+        raise ValueError("a name cannot be empty or blank: the report and its messages tell things apart by it")
+    return text
+
+
+Name = Annotated[str, AfterValidator(_named)]
+"""The name of a train, vehicle, station, route, study or plan: text with at least one character that is not a
+space."""
 
 
 SpeedForceTable = list[tuple[Speed, Force]]

@@ -11,7 +11,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import MAX_COUNT, Spec, check_temperatures
+from ipeep.model.base import MAX_COUNT, Name, Spec, check_temperatures
 from ipeep.model.criteria import Generation, NoiseLimit
 from ipeep.units import (
     CHORD_FT,
@@ -39,7 +39,7 @@ HALF_CHORD_M = 0.5 * CHORD_FT * FOOT_M
 
 
 class Station(Spec):
-    name: str
+    name: Name
     position: Distance = Field(ge=0)
     dwell: Time = Field("0 s", ge=0, description="station dwell time (train timetable, A.1.1 f)")
     stop: bool = Field(True, description="whether the reviewed service stops here")
@@ -180,7 +180,7 @@ class ScheduleTarget(Spec):
 
 class Corridor(Spec):
     kind: Literal["corridor"] = "corridor"
-    name: str
+    name: Name
     description: str = ""
     provenance: dict[str, str] | str = ""
     length: Distance | None = Field(None, gt=0, description="route length; default the last station")

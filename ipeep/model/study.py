@@ -10,7 +10,7 @@ from pydantic import Field, field_validator, model_validator
 
 from ipeep.data import DATA_DIR
 from ipeep.errors import InputError
-from ipeep.model.base import Spec
+from ipeep.model.base import Name, Spec
 from ipeep.model.trainset import RatingBasis, TurnaroundType
 from ipeep.units import Money, MoneyPerEnergy, MoneyPerTime, MoneyPerVolume, Ratio, Speed, Time
 
@@ -154,7 +154,7 @@ class RatingConversion(Spec):
 
 class Study(Spec):
     kind: Literal["study"] = "study"
-    name: str
+    name: Name
     description: str = ""
     corridor: str = Field(description="path of the corridor file, relative to the study file")
     baseline: str = Field(description="path of the baseline trainset file")

@@ -145,8 +145,9 @@ class Suspension(Spec):
     carbody_section_height: Length | None = Field(
         None, gt=0, description="height of the carbody section, floor to roof (D inertia estimates, seat offset)")
     centre_of_pressure_height: Length | None = Field(
-        None, description="d_4 (C): height of the carbody centre of pressure")
-    buff_height: Length | None = Field(None, description="d_5 (C): height of the coupler/buff force")
+        None, gt=0, description="d_4 (C): height of the carbody centre of pressure above the rail")
+    buff_height: Length | None = Field(
+        None, gt=0, description="d_5 (C): height of the coupler/buff force above the rail")
     primary: PrimarySuspension
     secondary: SecondarySuspension
     wheel_rail: WheelRail

@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import Spec
+from ipeep.model.base import Name, Spec
 from ipeep.units import Ratio
 
 MAX_CASES = 1_000_000
@@ -148,7 +148,7 @@ class RunOptions(Spec):
 
 class SweepPlan(Spec):
     kind: Literal["sweep"] = "sweep"
-    name: str
+    name: Name
     description: str = ""
     base: Base
     options: RunOptions = RunOptions()

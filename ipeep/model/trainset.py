@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import Count, Spec, SpeedForceTable, check_increasing, check_table, check_temperatures
+from ipeep.model.base import Count, Name, Spec, SpeedForceTable, check_increasing, check_table, check_temperatures
 from ipeep.model.base import Efficiency as EfficiencyValue
 from ipeep.model.criteria import MaintenanceSupport
 from ipeep.model.vehicle import DevelopmentStatus, Vehicle, VehicleType
@@ -254,7 +254,7 @@ class Trainset(Spec):
     """A complete trainset as reviewed: consist, propulsion, brakes and the review's qualitative data."""
 
     kind: Literal["trainset"] = "trainset"
-    name: str
+    name: Name
     description: str = ""
     provenance: dict[str, str] | str = Field("", description="where the numbers came from, estimates marked")
     country: str = Field("USA", description="country of manufacture (tariffs, spares, modifications)")

@@ -8,7 +8,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from ipeep.errors import InputError
-from ipeep.model.base import Count, PositiveCount, Spec
+from ipeep.model.base import Count, Name, PositiveCount, Spec
 from ipeep.model.criteria import OperationalSafety, PassengerAppeal
 from ipeep.model.suspension import Suspension
 from ipeep.units import (
@@ -79,12 +79,27 @@ class VehicleCost(Spec):
                                    description="year of the dollars of unit_price and maintenance_per_mile")
 
 
+MAX_LENGTH_M = 60.0
+"""Longest vehicle (over couplers or buffers, or between truck centres) a file may give [m]: twice the longest
+passenger cars built (about 27 m), so that a length typed in metres instead of feet is refused."""
+MAX_WIDTH_M = 5.0
+"""Widest vehicle [m], above the broadest loading gauge in service (Russia's T gauge, 3.75 m)."""
+MAX_HEIGHT_M = 7.0
+"""Highest point of a vehicle above the rail [m] (a height, a floor, a centre of gravity or a coupler), above the
+tallest rail vehicles (North American double-stack wagons, about 6.1 m)."""
+MAX_WHEELBASE_M = 6.0
+"""Longest axle spacing within a truck [m], about twice a three-axle locomotive truck's."""
+MAX_WHEEL_DIAMETER_M = 2.5
+"""Largest wheel [m], above the tallest driving wheels ever run (about 2.3 m, 19th-century single drivers)."""
+
+
 class Clearance(Spec):
     """Outline dimensions checked against the corridor's clearance diagram."""
 
-    width: Length = Field(gt=0)
-    height: Length = Field(gt=0, description="carbody height above top of rail")
-    floor_height: Length | None = Field(None, gt=0, description="vestibule floor height above top of rail")
+    width: Length = Field(gt=0, le=MAX_WIDTH_M)
+    height: Length = Field(gt=0, le=MAX_HEIGHT_M, description="carbody height above top of rail")
+    floor_height: Length | None = Field(None, gt=0, le=MAX_HEIGHT_M,
+                                        description="vestibule floor height above top of rail")
     pantograph_lockdown_height: Length | None = Field(None, gt=0)
     pantograph_max_height: Length | None = Field(None, gt=0)
     min_underfloor_height: SmallLength | None = Field(
@@ -95,14 +110,14 @@ class Vehicle(Spec):
     """One vehicle type of a trainset."""
 
     kind: Literal["vehicle"] = "vehicle"
-    name: str
+    name: Name
     description: str = ""
     provenance: dict[str, str] | str = ""
     type: VehicleType
-    length: Length = Field(gt=0, description="length over couplers")
-    length_over_buffers: Length | None = Field(None, gt=0)
-    truck_centres: Length = Field(gt=0, description="distance between truck centres")
-    truck_wheelbase: Length = Field(gt=0, description="axle spacing within a truck")
+    length: Length = Field(gt=0, le=MAX_LENGTH_M, description="length over couplers")
+    length_over_buffers: Length | None = Field(None, gt=0, le=MAX_LENGTH_M)
+    truck_centres: Length = Field(gt=0, le=MAX_LENGTH_M, description="distance between truck centres")
+    truck_wheelbase: Length = Field(gt=0, le=MAX_WHEELBASE_M, description="axle spacing within a truck")
     axles: PositiveCount = Field(le=64)
     powered_axles: Count = Field(0, le=64)
     motors: Count = Field(0, le=64, description="traction motors on this vehicle")
@@ -118,11 +133,12 @@ class Vehicle(Spec):
     rotating_mass_fraction: Ratio | None = Field(
         None, ge=0, lt=1, description="equivalent rotating mass as a fraction of empty mass; default 0.08 for "
                                       "powered, 0.04 for unpowered vehicles (AREMA practice)")
-    wheel_diameter: Length = Field("36 in", gt=0)
-    cg_height: Length | None = Field(None, gt=0, description="vehicle centre of gravity height above rail")
+    wheel_diameter: Length = Field("36 in", gt=0, le=MAX_WHEEL_DIAMETER_M)
+    cg_height: Length | None = Field(None, gt=0, le=MAX_HEIGHT_M,
+                                     description="vehicle centre of gravity height above rail")
     max_cg_lateral_offset: SmallLength | None = Field(None, ge=0)
     min_curve_radius: Length | None = Field(None, gt=0, description="the tightest curve the vehicle can pass")
-    coupler_height: Length | None = Field(None, gt=0)
+    coupler_height: Length | None = Field(None, gt=0, le=MAX_HEIGHT_M)
     articulated: bool = Field(False, description="shares trucks with its neighbours (married/articulated)")
     clearance: Clearance | None = None
     suspension: Suspension | None = None

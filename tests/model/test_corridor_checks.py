@@ -32,6 +32,8 @@ CASES = {
                       "2760 degC is not an ambient temperature"),
     "min -200 degF": (lambda d: d | {"min_temperature": "-200 degF"}, "min_temperature",
                       "-128.889 degC is not an ambient temperature"),
+    "blank station name": (lambda d: d | {"stations": [d["stations"][0] | {"name": " "}, *d["stations"][1:]]},
+                           "stations.0.name", "a name cannot be empty or blank"),
 }
 
 

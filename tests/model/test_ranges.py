@@ -130,6 +130,14 @@ def test_absurd_values_are_refused_naming_the_field(trainset_doc, path, value, m
     (("vehicle_types", "metroliner", "suspension", "secondary", "lateral_stiffness_height"), "-36 in",
      "greater than 0"),
     (("vehicle_types", "metroliner", "strength", "buff_load"), "-2000 kN", "greater than 0"),
+    (("vehicle_types", "metroliner", "suspension", "centre_of_pressure_height"), "-1 m", "greater than 0"),
+    (("vehicle_types", "metroliner", "suspension", "buff_height"), "0 in", "greater than 0"),
+    (("vehicle_types", "metroliner", "length"), "85 m", "less than or equal to 60"),  # 85 ft meant
+    (("vehicle_types", "metroliner", "truck_wheelbase"), "2600 m", "less than or equal to 6"),
+    (("vehicle_types", "metroliner", "wheel_diameter"), "36 ft", "less than or equal to 2.5"),
+    (("vehicle_types", "metroliner", "coupler_height"), "34.5 furlong", "less than or equal to 7"),
+    (("name",), "", "a name cannot be empty"),
+    (("vehicle_types", "metroliner", "name"), " \t", "a name cannot be empty or blank"),
 ])
 def test_values_the_models_refuse_later_are_refused_by_the_schema(path, value, message):
     # each passed validate and failed a command later, naming an internal parameter or another file (audit8)
