@@ -69,7 +69,8 @@ _STATION_VALUES = {"station", "halt", "stop"}
 class OsmRail:
     """Rail ways of an OSM file: node coordinates and ``ele`` tags, named stations and ways (id, tags, node ids).
 
-    ``dangling`` lists the (way id, node id) references to nodes the file does not contain.
+    ``dangling`` lists the (way id, node id) references to nodes the file does not contain; ``aliases`` the way
+    nodes merged into another at the same coordinates (:func:`_merge_coincident`).
     """
 
     nodes: dict[int, tuple[float, float]] = field(default_factory=dict)
@@ -77,6 +78,8 @@ class OsmRail:
     ways: list[tuple[int, dict[str, str], list[int]]] = field(default_factory=list)
     elevations: dict[int, str] = field(default_factory=dict)
     dangling: list[tuple[int, int]] = field(default_factory=list)
+    aliases: dict[int, int] = field(default_factory=dict)
+    """Way nodes at the same coordinates as an earlier one, and the node that stands for them."""
 
 
 def read_osm(path: str | Path, *, clipped: bool = False) -> OsmRail:
@@ -99,9 +102,37 @@ def read_osm(path: str | Path, *, clipped: bool = False) -> OsmRail:
                          "(--clipped) to cut its ways at the missing nodes", field=f"way {wid}", file=file)
     if rail.dangling:
         rail.ways = [(wid, tags, piece) for wid, tags, refs in rail.ways for piece in _present_runs(refs, rail.nodes)]
+    _merge_coincident(rail)
     if not rail.ways:
         raise InputError("no railway=rail ways in the file", file=file)
     return rail
+
+
+def _merge_coincident(rail: OsmRail) -> None:
+    """Give way nodes at the same coordinates one node (the first met), as the track has one point there.
+
+    Mappers sometimes leave two nodes on one spot (a way split and joined again, a copied junction); the
+    zero-length segment between them has no heading, and the route search took it for a reversal. Repeats left
+    within a way are dropped, a way left with fewer than two nodes goes, and the elevation tag of a merged node
+    passes to the one standing for it when that has none.
+    """
+    first: dict[tuple[float, float], int] = {}
+    for _, _, refs in rail.ways:
+        for n in refs:
+            if n not in rail.aliases and first.setdefault(rail.nodes[n], n) != n:
+                rail.aliases[n] = first[rail.nodes[n]]
+    if not rail.aliases:
+        return
+    for n, kept in rail.aliases.items():
+        if n in rail.elevations:
+            rail.elevations.setdefault(kept, rail.elevations[n])
+    ways = []
+    for wid, tags, refs in rail.ways:
+        merged = [rail.aliases.get(n, n) for n in refs]
+        kept = [n for i, n in enumerate(merged) if i == 0 or n != merged[i - 1]]
+        if len(kept) >= 2:
+            ways.append((wid, tags, kept))
+    rail.ways = ways
 
 
 def _present_runs(refs: list[int], nodes: dict[int, Any]) -> list[list[int]]:
@@ -400,9 +431,9 @@ def _endpoint(spec: str, rail: OsmRail, graph_nodes: set[int], file: str, which:
             nid = int(text[5:])
         except ValueError:
             raise InputError(f"{spec!r} is not node:ID", field=which, file=file) from None
-        if nid not in graph_nodes:
+        if rail.aliases.get(nid, nid) not in graph_nodes:
             raise InputError(f"node {nid} is not on a railway=rail way of the file", field=which, file=file)
-        return nid, f"node {nid}"
+        return rail.aliases.get(nid, nid), f"node {nid}"
     parts = text.split(",")
     coordinates = None
     if len(parts) == 2:

@@ -205,6 +205,22 @@ def test_dangling_node_reference_is_refused(tmp_path):
     assert any("clipped extract" in n for n in result.notes)
 
 
+def test_nodes_on_one_spot_are_one_point_of_the_route(tmp_path):
+    """Two nodes at the same coordinates, within a way or where two ways meet, are one point of the track: the
+    zero-length segment between them had no heading and was taken for a reversal (audit8, m4)."""
+    lon, lat = _straight()
+    lon, lat = np.insert(lon, 21, lon[20]), np.insert(lat, 21, lat[20])  # nodes 21 and 22 on one spot
+    within, meeting = tmp_path / "within.osm", tmp_path / "meeting.osm"
+    _write_osm(within, lon, lat)
+    _write_osm(meeting, lon, lat, ways={1: (1, 21, {"maxspeed": "120"}), 2: (22, 42, {"maxspeed": "120"})})
+    for path in (within, meeting):
+        for start in ("node:1", "node:22"):
+            result = osm.import_route(path, start, "node:42")
+            # to the 7-decimal coordinates' rounding (1e-7 deg, about 1 cm)
+            assert result.model.route_length_m == pytest.approx(1000.0 if start == "node:1" else 500.0, abs=0.02)
+    assert osm.read_osm(meeting).aliases == {22: 21}
+
+
 def test_clipped_way_is_cut_at_missing_node_not_joined_across_it():
     nodes = {1: (0, 0), 2: (0, 1), 4: (0, 3), 5: (0, 4)}
     assert osm._present_runs([1, 2, 3, 4, 5], nodes) == [[1, 2], [4, 5]]
