@@ -697,7 +697,7 @@ def _start(context: SweepContext, case: Case, cache: CaseCache) -> _Started:
 def _finish(context: SweepContext, started: _Started, cache: CaseCache) -> dict[str, Any]:
     """The journal record of a started case: its costs (if asked for) and outputs, or its error."""
     record = started.record
-    if started.results is None:
+    if "error" in record:  # its inputs or its run failed
         return record
     begin = time.perf_counter()
     try:

@@ -69,6 +69,18 @@ def test_baseline_refused_by_the_model_stops_the_sweep(write_plan, base_dir):
         run_sweep(plan, base_dir / "r.csv", executor=InProcessExecutor(), case_function=fake_run)
 
 
+def nothing_run(inputs):
+    """A case function that returns no results (a mistake of a Python API user's)."""
+    return None
+
+
+def test_a_case_function_without_results_fails_the_baseline_naming_it(write_plan, base_dir):
+    plan = write_plan([], outputs=["summary.run_time_s"])
+    with pytest.raises(InputError, match="baseline case fails: outputs: output 'summary.run_time_s': the results "
+                                         "has no 'summary'"):
+        run_sweep(plan, base_dir / "r.csv", executor=InProcessExecutor(), case_function=nothing_run)
+
+
 def test_in_process_and_pool_agree_bit_for_bit(write_plan, base_dir):
     plan = write_plan(AXES)
     serial = run_sweep(plan, base_dir / "serial.csv", executor=InProcessExecutor(), case_function=fake_run)
