@@ -519,10 +519,10 @@ def _them(names: Sequence[str]) -> str:
     return "it" if len(names) == 1 else "them"
 
 
-def _mode(target: Path, force: bool, names: Iterable[str] = ()) -> str:
+def _mode(target: Path, force: bool, names: Iterable[str] = (), may_write: Iterable[str] = ()) -> str:
     """How a folder of outputs goes to ``target``: ``"swap"`` (replaced whole) or ``"add"`` (files added); refused
-    when the folder holds files that are not ipeep's (without ``force``) or under a name in ``names`` (even with
-    it)."""
+    when the folder holds files that are not ipeep's (without ``force``), or (even with it) under a name in
+    ``names``, or a file ipeep wrote and that was changed since under a name in ``may_write``."""
     if target.is_symlink() and not target.is_dir():
         raise OutputError("is a symbolic link to something that is not a folder; name a folder", file=str(target))
     if target.exists() and not target.is_dir():
@@ -532,7 +532,7 @@ def _mode(target: Path, force: bool, names: Iterable[str] = ()) -> str:
     if not target.exists():
         return "swap"
     foreign, changed, _ = _audit(target)
-    clash = sorted(set(names) & set(foreign))
+    clash = sorted(set(names) & set(foreign) | set(may_write) & set(changed))
     if clash:
         edited = [n for n in clash if n in changed]
         other = [n for n in clash if n not in changed]
@@ -559,7 +559,8 @@ def _mode(target: Path, force: bool, names: Iterable[str] = ()) -> str:
     return "swap"
 
 
-def check_output_folder(target: str | Path, *, force: bool = False, names: Iterable[str] = ()) -> None:
+def check_output_folder(target: str | Path, *, force: bool = False, names: Iterable[str] = (),
+                        may_write: Iterable[str] = ()) -> None:
     """Refuse, before anything is computed, an output folder ipeep may not write; recover a killed run's leftovers.
 
     A file ipeep wrote in the folder stays ipeep's while it holds what ipeep wrote (its SHA-256, in the folder's
@@ -575,6 +576,10 @@ def check_output_folder(target: str | Path, *, force: bool = False, names: Itera
         Accept a folder holding other files; ipeep's files are added beside them.
     names : iterable of str
         Relative paths ipeep is about to write; any that exists and is not ipeep's is refused, even forced.
+    may_write : iterable of str
+        Relative paths ipeep may write, depending on what it computes (a report's figures); one that ipeep wrote
+        and that was changed since is refused, even forced. (A file ipeep never wrote under such a name is
+        found when the folder is written, against the names then written.)
 
     Raises
     ------
@@ -584,7 +589,7 @@ def check_output_folder(target: str | Path, *, force: bool = False, names: Itera
     """
     target = Path(target).absolute()
     recover_output_folder(target)
-    _mode(target, force, names)
+    _mode(target, force, names, may_write)
 
 
 def write_folder_atomic(target: str | Path, files: Mapping[str, bytes], *, force: bool = False) -> Path:

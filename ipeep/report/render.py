@@ -52,6 +52,11 @@ def _md_escape(text: str) -> str:
     return _md_text(text).replace("|", "\\|").replace("\n", " ")
 
 
+def figure_file(name: str, folder: str = "figures") -> str:
+    """The path of figure ``name`` in a report's folder: ``figures/<name>.png``."""
+    return f"{folder}/{name}.png"
+
+
 def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
     """Markdown of the same content; figures are referenced as ``<figure_dir>/<name>.png``.
 
@@ -81,7 +86,8 @@ def render_markdown(doc: ReportDocument, figure_dir: str = "figures") -> str:
         for table in section.tables:
             out += _md_table(table)
         for fig in section.figures:
-            out += [f"![{_md_escape(fig.caption)}]({figure_dir}/{fig.name}.png)", "", f"*{_md_text(fig.caption)}*", ""]
+            out += [f"![{_md_escape(fig.caption)}]({figure_file(fig.name, figure_dir)})", "",
+                    f"*{_md_text(fig.caption)}*", ""]
     out += ["", "## Assumptions", ""] + [f"- {_md_text(a)}" for a in doc.assumptions]
     out += ["", "## Provenance of inputs", ""]
     for table in doc.provenance:
@@ -100,11 +106,6 @@ def _md_table(table) -> list[str]:
 
 REPORT_FILES = ("report.html", "report.md", "report.json", "report.xlsx")
 """The report's files besides its figures (:func:`figure_file`)."""
-
-
-def figure_file(name: str) -> str:
-    """The path of figure ``name`` in a report's folder: ``figures/<name>.png``."""
-    return f"figures/{name}.png"
 
 
 def write_report(doc: ReportDocument, out_dir: str | Path, *, force: bool = False) -> Path:

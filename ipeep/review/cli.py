@@ -63,7 +63,7 @@ def review(
         loaded = load_study(study_path)
         out_dir = out if out is not None else Path(f"ipeep-review-{study_path.stem}")
         drawn = figure_names(train_count(loaded, candidate), uncertainty is not None)
-        check_output_folder(out_dir, force=force, names=(*REPORT_FILES, *map(figure_file, drawn)))
+        check_output_folder(out_dir, force=force, names=REPORT_FILES, may_write=map(figure_file, drawn))
         with Progress(TextColumn("{task.description:<55}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                       TimeElapsedColumn(), disable=not interactive(), transient=True) as bar:
             task = bar.add_task("reviewing", total=step_count(loaded, candidate))

@@ -448,14 +448,13 @@ def review_study(loaded: LoadedStudy, *, candidates: list[str] | None = None,
     arguments.instance(loaded, "loaded", LoadedStudy, "a loaded study", "load it with ipeep.load_study(path)")
     if candidates is not None and (isinstance(candidates, str) or not all(isinstance(c, str) for c in candidates)):
         arguments.instance(candidates, "candidates", (), "a list of candidate names")
-    chosen = list(loaded.candidates)
     if candidates:
         names = {t.name for t in loaded.candidates}
         unknown = [c for c in candidates if c not in names]
         if unknown:
             raise InputError(f"no candidate named {unknown} in the study; candidates are {sorted(names)}",
                              field="candidates", file=str(loaded.path))
-        chosen = [t for t in loaded.candidates if t.name in candidates]
+    chosen = chosen_candidates(loaded, candidates)
     steps = steps_until(until)
     ctx = ReviewContext(loaded)
     keys = {id(t): k for k, t in [("baseline", loaded.baseline)]
@@ -529,10 +528,15 @@ def steps_until(until: str | None) -> tuple[tuple[str, Step], ...]:
     return STEPS[: labels.index(until) + 1]
 
 
+def chosen_candidates(loaded: LoadedStudy, candidates: list[str] | None = None) -> list[Trainset]:
+    """The study's candidates :func:`review_study` reviews, in the study's order: those named in ``candidates``
+    (each once, however often named), or all."""
+    return [t for t in loaded.candidates if t.name in candidates] if candidates else list(loaded.candidates)
+
+
 def train_count(loaded: LoadedStudy, candidates: list[str] | None = None) -> int:
-    """Number of trainsets :func:`review_study` reviews: the baseline and the candidates (those named, or the
-    study's)."""
-    return 1 + (len(candidates) if candidates else len(loaded.candidates))
+    """Number of trainsets :func:`review_study` reviews: the baseline and the chosen candidates."""
+    return 1 + len(chosen_candidates(loaded, candidates))
 
 
 def step_count(loaded: LoadedStudy, candidates: list[str] | None = None, until: str | None = None) -> int:

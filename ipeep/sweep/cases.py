@@ -326,7 +326,8 @@ _MODELS: dict[str, type[BaseModel]] = {"trainset": Trainset, "corridor": Corrido
 
 
 MAX_CACHED = 256
-"""Validated documents and results a :class:`CaseCache` keeps (each; the most recently used)."""
+"""Validated documents, results and the baseline's trips a :class:`CaseCache` keeps (each; the most recently
+used)."""
 
 
 class CaseCache:
@@ -336,11 +337,14 @@ class CaseCache:
     A worker keeps one cache for all the chunks of a sweep it runs (:func:`run_chunk`), bounded to the
     :data:`MAX_CACHED` most recently used entries of each kind; the baseline's run (the key of no overrides,
     which every case's cost outputs compare with) is always kept. The baseline's trip figures on each corridor
-    and options (``trips``, by :func:`run_key`) are what the costs read of the baseline's runs.
+    and options (``trips``, by :func:`run_key`) are what the costs read of the baseline's runs; a cache made
+    for a sweep's chunks (:func:`chunk_cache`) has a ``scope``, the hash of the sweep's base
+    (:meth:`SweepContext.fingerprint`), and shares those trips with the sweep's other pool workers under it.
     """
 
-    def __init__(self, limit: int = MAX_CACHED) -> None:
+    def __init__(self, limit: int = MAX_CACHED, scope: str | None = None) -> None:
         self.limit = limit
+        self.scope = scope
         self.baseline: dict[str, Mapping[str, Any]] = {}
         self.models: OrderedDict[str, BaseModel] = OrderedDict()
         self.computed: OrderedDict[str, Mapping[str, Any]] = OrderedDict()
@@ -377,21 +381,27 @@ class CaseCache:
             return found
         return self._keep(self.computed, key, fn(inputs))
 
+    def _shared_key(self, key: str) -> str:
+        """The name under which the sweep's workers share the baseline's trip of run key ``key``: a digest of
+        the cache's scope and the key (short whatever the overrides' length)."""
+        return hashlib.sha256(f"{self.scope}\0{key}".encode()).hexdigest()[:32]
+
     def baseline_trip(self, key: str, compute: Callable[[], TripFigures]) -> TripFigures:
         """The baseline's trip figures of run key ``key``: kept here, else shared by another worker of the sweep
-        (:func:`~ipeep.sweep.executors.shared`), else computed (``compute()``), kept and shared."""
+        (:func:`~ipeep.sweep.executors.shared`, for a cache with a ``scope``), else computed (``compute()``),
+        kept and shared."""
         found = self.trips.get(key)
         if found is not None:
             self.trips.move_to_end(key)
             return found
-        found = shared(key)
+        found = None if self.scope is None else shared(self._shared_key(key))
         return self.keep_trip(key, compute()) if found is None else self._keep(self.trips, key, found)
 
     def keep_trip(self, key: str, trip: TripFigures) -> TripFigures:
-        """Keep the baseline's trip figures of run key ``key``, and share them with the other workers of the
-        sweep the first time this cache keeps them (:func:`~ipeep.sweep.executors.share`)."""
-        if key not in self.trips:
-            share(key, trip)
+        """Keep the baseline's trip figures of run key ``key``; a cache with a ``scope`` shares them with the other
+        workers of the sweep the first time it keeps them (:func:`~ipeep.sweep.executors.share`)."""
+        if key not in self.trips and self.scope is not None:
+            share(self._shared_key(key), trip)
         return self._keep(self.trips, key, trip)
 
 
@@ -732,10 +742,11 @@ def chunk_cache(context: SweepContext) -> CaseCache:
     (another sweep) starts a new cache, and the cache is dropped with its context.
     """
     held = _local.__dict__
-    shared = held.get("shared")
-    if shared is None or shared[0]() is not context:
-        shared = held["shared"] = (weakref.ref(context, lambda _: held.pop("shared", None)), CaseCache())
-    return shared[1]
+    kept = held.get("shared")
+    if kept is None or kept[0]() is not context:
+        kept = held["shared"] = (weakref.ref(context, lambda _: held.pop("shared", None)),
+                                 CaseCache(scope=context.fingerprint()))
+    return kept[1]
 
 
 def run_chunk(context: SweepContext, cases: list[Case]) -> list[dict[str, Any]]:

@@ -22,6 +22,7 @@ import multiprocessing
 import os
 import pickle
 import secrets
+import select
 import signal
 import time
 from collections import deque
@@ -46,8 +47,14 @@ its pipe messages (about 40 us of CPU, :class:`PoolExecutor`) and a journal appe
 a smaller plan runs in chunks of one case, spread over every worker. (Chunks of one and of two cases measured
 within noise of each other on the bundled NEC plan.)"""
 MAX_SHARED = 64
-"""Values the workers of one sweep may share with each other (:func:`share`); beyond, each computes its own. A
-forwarded value waits in a busy worker's pipe, whose buffer (64 KB on Linux) this keeps clear of."""
+"""Values the workers of one sweep may share with each other (:func:`share`); beyond, each computes its own."""
+MAX_FORWARD_BYTES = 1024
+"""Largest shared value (with its key) the parent forwards to the other workers [bytes]. A forward is only sent
+where it cannot block: to a worker whose pipe the system reports writable (at least a quarter of its buffer of
+about 200 KB free on Linux), so the parent never waits on a worker busy with a long chunk (:meth:`PoolExecutor.
+_forward`); a worker that gets no forward computes the value itself."""
+CLOSE_POLL_S = 0.05
+"""How often [s] :meth:`PoolExecutor.close` looks again for room in a busy worker's pipe to send it the stop."""
 CLOSE_TIMEOUT_S = 60.0
 """How long :meth:`PoolExecutor.close` lets its workers finish the chunks they hold before it terminates them [s]."""
 MAX_WORKERS_PER_CPU = 4
@@ -177,8 +184,8 @@ class _Inbox:
                 return message
 
     def shared(self, token: str, key: str) -> Any:
-        """What was shared under ``key`` in sweep ``token`` and has arrived by now, else None; never waits.
-        Messages already in the pipe are read (at most the few the parent has sent), chunks kept for
+        """What was shared under ``key`` in sweep ``token`` and has arrived by now, else None; it waits for no
+        value. Messages already in the pipe are read (at most the few the parent has sent), chunks kept for
         :meth:`next`."""
         try:
             while self.conn.poll(0):
@@ -210,8 +217,8 @@ def share(key: str, value: Any) -> None:
 
 def shared(key: str) -> Any:
     """What another worker of this sweep has shared under ``key`` (:func:`share`) and has reached this one, else
-    None (always None outside a worker of a local pool). It never waits: a value still being computed elsewhere
-    is None here."""
+    None (always None outside a worker of a local pool). It waits for no value: one still being computed
+    elsewhere, or not forwarded (:data:`MAX_FORWARD_BYTES`), is None here."""
     return None if _inbox is None else _inbox.shared(_sweep, key)
 
 
@@ -321,8 +328,8 @@ class PoolExecutor(Executor):
 
     A worker may also send a value it shares with the others (:func:`share`, ``("share", token, key, value)``):
     the parent forwards the first value of each key, up to :data:`MAX_SHARED` keys per sweep, to every other
-    worker at once (``("shared", token, key, value)``), where :func:`shared` finds it without a round trip. A
-    value of an earlier sweep is not forwarded.
+    worker at once (``("shared", token, key, value)``) where that cannot block (:meth:`_forward`), and
+    :func:`shared` finds it there without a round trip. A value of an earlier sweep is not forwarded.
 
     A worker that stops before it answers breaks the pool: the sweep raises :class:`PoolError` (the cases
     journaled so far are kept) and so does every later sweep on this pool.
@@ -383,13 +390,33 @@ class PoolExecutor(Executor):
             _, sweep, key, value = message
             if sweep == self._sweep and key not in self._shared and len(self._shared) < MAX_SHARED:
                 self._shared.add(key)
+                data = pickle.dumps(("shared", sweep, key, value), protocol=pickle.HIGHEST_PROTOCOL)
                 for other in self._pool:
-                    if other is not worker:
-                        self._send(other, ("shared", sweep, key, value))
+                    if other is not worker and len(data) <= MAX_FORWARD_BYTES:
+                        self._forward(other, data)
             return None
         seq, ok, value = message
         worker.in_flight.discard(seq)
         return seq, ok, value
+
+    @staticmethod
+    def _writable(worker: _Worker) -> bool:
+        """Whether a small message to ``worker`` goes into its pipe without waiting (the system reports the pipe
+        writable); False where that cannot be told (no ``select`` on the pipe) or the worker is gone."""
+        try:
+            return bool(select.select([], [worker.conn.fileno()], [], 0)[1])
+        except (OSError, ValueError):
+            return False
+
+    def _forward(self, worker: _Worker, data: bytes) -> None:
+        """Send ``data`` (a pickled shared value) to ``worker`` if that cannot block; a worker that is busy with
+        a full pipe, or gone, is skipped (it computes the value itself; a gone worker is found when it owes an
+        answer)."""
+        if self._writable(worker):
+            try:
+                worker.conn.send_bytes(data)
+            except OSError:
+                pass
 
     def map_unordered(self, fn: ChunkFunction, context: Any, chunks: Iterable[list[Any]]) -> Iterator[list[dict]]:
         from multiprocessing.connection import wait
@@ -469,16 +496,20 @@ class PoolExecutor(Executor):
         from multiprocessing.connection import wait
 
         pool, self._pool = self._pool, []
-        for worker in pool:
-            try:
-                worker.conn.send(None)
-            except OSError:  # already gone
-                pass
         deadline = time.monotonic() + timeout_s
         running = {w.process.sentinel for w in pool}
         owing = [w.conn for w in pool]  # answers still to come are read and dropped, so no worker blocks on them
+        unstopped = list(pool)  # the stop (None) goes to a worker once its pipe has room: sending never waits
         while running and time.monotonic() < deadline:
-            for item in wait([*running, *owing], timeout=max(0.0, deadline - time.monotonic())):
+            for worker in list(unstopped):
+                if self._writable(worker) or not worker.process.is_alive():
+                    unstopped.remove(worker)
+                    try:
+                        worker.conn.send(None)
+                    except OSError:  # already gone
+                        pass
+            wake = min(deadline - time.monotonic(), CLOSE_POLL_S if unstopped else math.inf)
+            for item in wait([*running, *owing], timeout=max(0.0, wake)):
                 if item in running:
                     running.discard(item)
                     continue

@@ -190,7 +190,8 @@ def run_sweep(plan_file: str | Path, output: str | Path, *, executor: Executor |
         try:
             # The baseline case goes first, alone, and its record is journaled before any other: if the model
             # refuses it, every case would fail. The other chunks start at once beside it (no worker waits for
-            # it); each worker runs the baseline once, for its cases' cost outputs, and keeps it.
+            # it); the baseline's trip, which the cases' cost outputs compare with, reaches the other pool workers
+            # when they first need it (cases.CaseCache.baseline_trip), else each runs the baseline once.
             base = todo[0] if todo and todo[0].baseline else None
             rest = todo[1:] if base else todo
             size = chunk_size or default_chunk_size(len(rest), executor.workers)

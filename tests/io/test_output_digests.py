@@ -134,9 +134,9 @@ def test_review_refuses_an_edited_report_before_any_model_runs(tmp_path, monkeyp
 
 
 def test_review_refuses_an_edited_figure_it_would_draw_again_before_any_model_runs(tmp_path, monkeypatch):
-    """Even forced, a figure the review may draw again and that was changed since ipeep wrote it is refused
-    before the review runs; a changed figure it cannot draw (a ride figure of a train the study does not have)
-    is left beside the report."""
+    """Even forced, a figure the review may draw and that was changed since ipeep wrote it is refused before the
+    review runs. A changed figure it cannot draw (a ride figure of a train not reviewed: la-san-diego has five
+    trains, two with one candidate named twice) and a file ipeep never wrote are left for the report's writing."""
     from ipeep.cli import app
     from ipeep.report.render import REPORT_FILES
 
@@ -147,16 +147,18 @@ def test_review_refuses_an_edited_figure_it_would_draw_again_before_any_model_ru
         raise Ran
 
     monkeypatch.setattr("ipeep.review.process.review_study", review)
-    figures = {f"figures/{name}.png": b"png" for name in ("speed_distance", "ride_1", "ride_9")}
+    figures = {f"figures/{name}.png": b"png" for name in ("speed_distance", "ride_2", "ride_9")}
     out = write_folder_atomic(tmp_path / "r1", {**{name: b"ipeep's" for name in REPORT_FILES}, **figures})
-    (out / "figures/ride_1.png").write_bytes(b"my figure")
+    (out / "figures/ride_2.png").write_bytes(b"my figure")
+    (out / "figures/ride_9.png").write_bytes(b"my figure")
+    (out / "figures/cash_flows.png").write_bytes(b"mine: ipeep never wrote it")
     result = CliRunner().invoke(app, ["review", "la-san-diego", "-o", str(out), "--force"])
     said = " ".join(result.output.replace("│", " ").split())
-    assert result.exit_code == 2 and "figures/ride_1.png, changed since ipeep wrote it" in said, result.output
-    (out / "figures/ride_1.png").write_bytes(b"png")
-    (out / "figures/ride_9.png").write_bytes(b"my figure")
-    result = CliRunner().invoke(app, ["review", "la-san-diego", "-o", str(out), "--force"])
+    assert result.exit_code == 2 and "holds figures/ride_2.png, changed since ipeep wrote it;" in said, said
+    result = CliRunner().invoke(app, ["review", "la-san-diego", "-o", str(out), "--force",
+                                      "--candidate", "LRC", "--candidate", "LRC"])
     assert "internal error: Ran" in result.output  # the review started (and stopped here)
+    assert (out / "figures/ride_2.png").read_bytes() == b"my figure"
 
 
 def test_sweep_refuses_an_edited_summary_before_any_case_runs(tmp_path, monkeypatch):

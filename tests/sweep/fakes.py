@@ -121,3 +121,10 @@ def chunk_share(context: object, chunk: list) -> list:
             share(item["share"], item["value"])
         out.append({**item, "got": shared(item["ask"]) if "ask" in item else None, "pid": os.getpid()})
     return out
+
+
+def slow_s_run(inputs: CaseInputs) -> dict:
+    """:func:`fake_run`, 20 ms slower on a corridor whose name starts with "S"."""
+    if inputs.corridor.name.startswith("S"):
+        time.sleep(0.02)
+    return fake_run(inputs)

@@ -113,6 +113,32 @@ def test_case_cache_is_bounded_and_keeps_the_baseline_run():
     assert list(cache.models) == ["m1", "m2"] and cache.model("m0") is None
 
 
+def test_only_a_sweep_s_chunk_cache_shares_trips_and_under_its_own_base(write_plan, base_dir, monkeypatch):
+    """A cache made outside a sweep's chunks (``case_cost`` called with a fresh one, in a pool worker too) neither
+    shares nor takes trips; a chunk cache shares under a name of its sweep's base and the run key, so a sweep of
+    another base (one run from a case function, say) never takes the trip of this one."""
+    from ipeep.economics import TripFigures
+    from ipeep.sweep.cases import chunk_cache
+
+    said = []
+    monkeypatch.setattr(case_module, "share", lambda key, value: said.append(("share", key)))
+    monkeypatch.setattr(case_module, "shared", lambda key: said.append(("shared", key)))
+    trip = TripFigures(3600.0, energy_kwh=1000.0)
+    free = CaseCache()
+    assert free.baseline_trip("{}", lambda: trip) is trip and said == []
+    plan = write_plan([])
+    context = build_context(load_plan(plan), plan)
+    swept = chunk_cache(context)
+    assert swept.baseline_trip("{}", lambda: trip) is trip and swept.baseline_trip("{}", lambda: None) is trip
+    (asked, key), (shared_, same) = said
+    assert (asked, shared_) == ("shared", "share") and key == same and len(key) == 32
+    other = yaml.safe_load((base_dir / "train.yaml").read_text())
+    (base_dir / "train.yaml").write_text(yaml.safe_dump({**other, "name": "Another train"}))
+    elsewhere = CaseCache(scope=build_context(load_plan(plan), plan).fingerprint())
+    elsewhere.keep_trip("{}", trip)
+    assert said[-1][0] == "share" and said[-1][1] != key
+
+
 def plan_file(tmp_path: Path, axes: list, outputs: list[str]) -> Path:
     plan = tmp_path / "plan.yaml"
     plan.write_text(yaml.safe_dump({"kind": "sweep", "name": "shared work", "axes": axes, "outputs": outputs,
@@ -213,6 +239,35 @@ def test_the_baseline_runs_once_on_a_pool_and_its_trip_reaches_the_other_worker(
     assert len(counted.read_text().splitlines()) == 1
 
 
+def test_long_overrides_and_a_busy_worker_do_not_stall_the_pool(write_plan, base_dir):
+    """A worker busy with a slow chunk does not read its pipe while the other shares a baseline trip per corridor
+    (each override 2,000 characters long): forwarding them had filled that pipe, the parent waited on it and the
+    worker on the parent, for ever. Forwards are small and only sent where they cannot block."""
+    import signal
+
+    from tests.sweep.fakes import slow_s_run
+
+    chunk = 64
+    names = [("S" if chunk <= i < 2 * chunk else "F") + f"{i:05d}" + "x" * 2000 for i in range(4 * chunk)]
+    service = {"trains_per_day": 10, "annual_patronage": 1e6, "average_trip_length": "20 mi"}
+    (base_dir / "line.yaml").write_text(yaml.safe_dump({**CORRIDOR, "service": service}))
+    plan = write_plan([{"path": "corridor.name", "values": names}],
+                      outputs=["summary.run_time_s", "cost.patronage.baseline_time_s"])
+
+    def stalled(*_):
+        raise TimeoutError("the sweep stalled")
+
+    previous = signal.signal(signal.SIGALRM, stalled)
+    signal.alarm(60)
+    try:
+        with PoolExecutor(2) as pool:
+            result = run_sweep(plan, base_dir / "r.csv", executor=pool, case_function=slow_s_run, chunk_size=chunk)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert result.computed == 4 * chunk + 1 and result.failed == 0
+
+
 def test_workers_share_through_the_parent_for_one_sweep_only():
     """What a worker shares reaches the other worker, which finds it without asking; another key, a later sweep
     on the pool, or a process outside a pool finds nothing, and a sweep abandoned midway leaves the pool
@@ -234,6 +289,20 @@ def test_workers_share_through_the_parent_for_one_sweep_only():
         again = [[{"sleep": 0.3, "ask": "j"}] for _ in range(4)]
         assert [r["got"] for c in pool.map_unordered(chunk_share, None, again) for r in c] == [None] * 4
     assert shared("k") is None
+
+
+def test_a_shared_value_for_a_worker_that_has_gone_does_not_break_the_pool():
+    """A forward to a worker that owes nothing and has died (killed while idle) is skipped: the sweep, which
+    does not need that worker, goes on."""
+    import signal
+
+    with PoolExecutor(3) as pool:
+        assert len(list(pool.map_unordered(chunk_share, None, [[{"n": 1}]]))) == 1  # starts the three workers
+        idle = pool._pool[2].process
+        os.kill(idle.pid, signal.SIGKILL)
+        idle.join(10)
+        got = [r for c in pool.map_unordered(chunk_share, None, [[{"share": "k", "value": 1}]]) for r in c]
+        assert len(got) == 1 and got[0]["pid"] != idle.pid
 
 
 def test_a_worker_sets_aside_what_others_shared_and_keeps_the_parent_s_chunks_in_order():
