@@ -33,8 +33,8 @@ from ipeep.io.kept import load_kept
 from ipeep.io.loader import dump, parse, resolve_reference
 from ipeep.io.study import load_study
 from ipeep.model import Corridor, Economics, Trainset
-from ipeep.sweep.executors import share, shared
 from ipeep.sweep.plan import FILE_AXES, Case, RunOptions, SweepPlan
+from ipeep.sweep.sharing import share, shared
 
 COST_ROOT = "cost"
 """Outputs under this name are picked from the case's :class:`ipeep.economics.TrainsetCost`."""
@@ -388,7 +388,7 @@ class CaseCache:
 
     def baseline_trip(self, key: str, compute: Callable[[], TripFigures]) -> TripFigures:
         """The baseline's trip figures of run key ``key``: kept here, else shared by another worker of the sweep
-        (:func:`~ipeep.sweep.executors.shared`, for a cache with a ``scope``), else computed (``compute()``),
+        (:func:`~ipeep.sweep.sharing.shared`, for a cache with a ``scope``), else computed (``compute()``),
         kept and shared."""
         found = self.trips.get(key)
         if found is not None:
@@ -399,7 +399,7 @@ class CaseCache:
 
     def keep_trip(self, key: str, trip: TripFigures) -> TripFigures:
         """Keep the baseline's trip figures of run key ``key``; a cache with a ``scope`` shares them with the other
-        workers of the sweep the first time it keeps them (:func:`~ipeep.sweep.executors.share`)."""
+        workers of the sweep the first time it keeps them (:func:`~ipeep.sweep.sharing.share`)."""
         if key not in self.trips and self.scope is not None:
             share(self._shared_key(key), trip)
         return self._keep(self.trips, key, trip)

@@ -9,8 +9,8 @@ pay the first-use costs (imports, the unit registry, the compiled kernels) befor
 (:mod:`ipeep.sweep.preload`). Dask is imported only when a Dask executor is made.
 
 The workers of a local pool can also hand each other small results of a sweep through the parent
-(:func:`share`, :func:`shared`), e.g. the baseline's trip that every case's cost compares with, so that a
-worker need not compute again what another has just computed.
+(:mod:`ipeep.sweep.sharing`), e.g. the baseline's trip that every case's cost compares with, so that a worker
+need not compute again what another has just computed.
 """
 
 from __future__ import annotations
@@ -25,13 +25,14 @@ import secrets
 import select
 import signal
 import time
-from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
 from ipeep.errors import InputError
+from ipeep.sweep import sharing
+from ipeep.sweep.sharing import MAX_SHARED
 
 T = TypeVar("T")
 ChunkFunction = Callable[[Any, list[Any]], list[dict[str, Any]]]
@@ -46,8 +47,6 @@ MIN_CHUNK = 2
 its pipe messages (about 40 us of CPU, :class:`PoolExecutor`) and a journal append with its fsync (about 0.1 ms);
 a smaller plan runs in chunks of one case, spread over every worker. (Chunks of one and of two cases measured
 within noise of each other on the bundled NEC plan.)"""
-MAX_SHARED = 64
-"""Values the workers of one sweep may share with each other (:func:`share`); beyond, each computes its own."""
 MAX_FORWARD_BYTES = 1024
 """Largest shared value (with its key) the parent forwards to the other workers [bytes]. A forward is only sent
 where it cannot block: to a worker whose pipe the system reports writable (at least a quarter of its buffer of
@@ -153,83 +152,13 @@ _received: dict[str, Any] = {}
 """The context this worker process unpickled last, by token (one at a time: a pool runs one sweep at a time)."""
 
 
-class _Inbox:
-    """A pool worker's end of its pipe: the parent's chunks (and its None) in the order sent, with what the other
-    workers of the sweep shared (``("shared", token, key, value)``, forwarded by the parent) set aside as it
-    arrives, for :func:`shared`."""
-
-    def __init__(self, conn: Any):
-        self.conn = conn
-        self.held: deque[Any] = deque()
-        self.known: dict[str, Any] = {}
-        self.token = ""
-        """The sweep whose shared values :attr:`known` holds (a value of another sweep replaces them all)."""
-
-    def _keep(self, message: Any) -> bool:
-        """Set aside a shared value (True), or say that ``message`` is for the worker's loop (False)."""
-        if not (isinstance(message, tuple) and message[:1] == ("shared",)):
-            return False
-        _, token, key, value = message
-        if token != self.token:
-            self.token, self.known = token, {}
-        if len(self.known) < MAX_SHARED:
-            self.known[key] = value
-        return True
-
-    def next(self) -> Any:
-        """The next chunk (or None) for the worker's loop; raises EOFError or OSError once the parent is gone."""
-        while True:
-            message = self.held.popleft() if self.held else self.conn.recv()
-            if not self._keep(message):
-                return message
-
-    def shared(self, token: str, key: str) -> Any:
-        """What was shared under ``key`` in sweep ``token`` and has arrived by now, else None; it waits for no
-        value. Messages already in the pipe are read (at most the few the parent has sent), chunks kept for
-        :meth:`next`."""
-        try:
-            while self.conn.poll(0):
-                message = self.conn.recv()
-                if not self._keep(message):
-                    self.held.append(message)
-        except (EOFError, OSError):  # the parent is gone: the worker's loop will find out
-            pass
-        return self.known.get(key) if token == self.token else None
-
-
-_inbox: _Inbox | None = None
-"""This process's pipe to its parent while it serves a :class:`PoolExecutor` (None elsewhere)."""
-_sweep = ""
-"""The token of the sweep whose chunk this worker runs (what :func:`share` and :func:`shared` are about)."""
-
-
-def share(key: str, value: Any) -> None:
-    """Offer ``value`` under ``key`` to the other workers of this sweep: the parent forwards it to them at once.
-
-    Only in a worker of a local pool; elsewhere (in-process, Dask) nothing is sent, as every chunk of an
-    in-process sweep already shares one process. The first value shared under a key counts, and at most
-    :data:`MAX_SHARED` keys per sweep. ``value`` must be small and picklable, and must not depend on which
-    worker computed it.
-    """
-    if _inbox is not None:
-        _inbox.conn.send(("share", _sweep, key, value))
-
-
-def shared(key: str) -> Any:
-    """What another worker of this sweep has shared under ``key`` (:func:`share`) and has reached this one, else
-    None (always None outside a worker of a local pool). It waits for no value: one still being computed
-    elsewhere, or not forwarded (:data:`MAX_FORWARD_BYTES`), is None here."""
-    return None if _inbox is None else _inbox.shared(_sweep, key)
-
-
 def call_shipped(fn: ChunkFunction, shipped: Shipped, chunk: list[Any]) -> list[dict[str, Any]]:
     """``fn(context, chunk)`` in a worker, the context unpickled from ``shipped`` only if its token is new here."""
-    global _sweep
     if shipped.token not in _received:
         context = pickle.loads(shipped.payload)
         _received.clear()
         _received[shipped.token] = context
-    _sweep = shipped.token
+    sharing.enter(shipped.token)
     return fn(_received[shipped.token], chunk)
 
 
@@ -278,9 +207,8 @@ def _serve(conn: Any) -> None:
     """A pool worker's loop: run each ``(seq, fn, shipped, chunk)`` sent on ``conn`` and send back ``(seq, ok,
     result or exception)``, until ``None`` or the parent's end of the pipe closes. Interrupts from the terminal
     are left to the parent (it stops the pool)."""
-    global _inbox
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _inbox = inbox = _Inbox(conn)
+    inbox = sharing.serve(conn)
     while True:
         try:
             message = inbox.next()
@@ -326,10 +254,11 @@ class PoolExecutor(Executor):
     this machine (about 260 us through ``concurrent.futures``' queues and threads). Each worker gets the sweep's
     context bytes with its first chunk of the sweep only (:class:`Shipped`).
 
-    A worker may also send a value it shares with the others (:func:`share`, ``("share", token, key, value)``):
-    the parent forwards the first value of each key, up to :data:`MAX_SHARED` keys per sweep, to every other
-    worker at once (``("shared", token, key, value)``) where that cannot block (:meth:`_forward`), and
-    :func:`shared` finds it there without a round trip. A value of an earlier sweep is not forwarded.
+    A worker may also send a value it shares with the others (:func:`~ipeep.sweep.sharing.share`, ``("share",
+    token, key, value)``): the parent forwards the first value of each key, up to :data:`MAX_SHARED` keys per
+    sweep, to every other worker at once (``("shared", token, key, value)``) where that cannot block
+    (:meth:`_forward`), and :func:`~ipeep.sweep.sharing.shared` finds it there without a round trip. A value of
+    an earlier sweep is not forwarded.
 
     A worker that stops before it answers breaks the pool: the sweep raises :class:`PoolError` (the cases
     journaled so far are kept) and so does every later sweep on this pool.

@@ -112,7 +112,7 @@ def counted_base_run(inputs: CaseInputs) -> dict:
 def chunk_share(context: object, chunk: list) -> list:
     """A chunk function: for each item, after ``item["sleep"]`` seconds, share ``item["value"]`` under
     ``item["share"]`` and answer what is shared under ``item["ask"]`` (``got``), with the worker's process id."""
-    from ipeep.sweep.executors import share, shared
+    from ipeep.sweep.sharing import share, shared
 
     out = []
     for item in chunk:

@@ -272,7 +272,7 @@ def test_workers_share_through_the_parent_for_one_sweep_only():
     """What a worker shares reaches the other worker, which finds it without asking; another key, a later sweep
     on the pool, or a process outside a pool finds nothing, and a sweep abandoned midway leaves the pool
     working."""
-    from ipeep.sweep.executors import shared
+    from ipeep.sweep.sharing import shared
 
     with PoolExecutor(2) as pool:  # the first worker gets the first two chunks, the second the third
         chunks = [[{"share": "k", "value": 3}], [{"n": 1}], [{"sleep": 0.3, "ask": "k"}, {"ask": "other"}]]
@@ -306,7 +306,7 @@ def test_a_shared_value_for_a_worker_that_has_gone_does_not_break_the_pool():
 
 
 def test_a_worker_sets_aside_what_others_shared_and_keeps_the_parent_s_chunks_in_order():
-    from ipeep.sweep.executors import MAX_SHARED, _Inbox
+    from ipeep.sweep.sharing import MAX_SHARED, Inbox
 
     class Pipe:
         def __init__(self, incoming):
@@ -320,15 +320,15 @@ def test_a_worker_sets_aside_what_others_shared_and_keeps_the_parent_s_chunks_in
                 raise EOFError
             return self.incoming.pop(0)
 
-    inbox = _Inbox(Pipe([(1, "chunk"), ("shared", "t", "k", 7), None]))
+    inbox = Inbox(Pipe([(1, "chunk"), ("shared", "t", "k", 7), None]))
     assert inbox.shared("t", "k") == 7 and inbox.shared("t", "j") is None and inbox.shared("u", "k") is None
     assert [inbox.next(), inbox.next()] == [(1, "chunk"), None]
-    later = _Inbox(Pipe([("shared", "t", "k", 7), (2, "chunk"), ("shared", "u", "k", 8), (3, "chunk")]))
+    later = Inbox(Pipe([("shared", "t", "k", 7), (2, "chunk"), ("shared", "u", "k", 8), (3, "chunk")]))
     assert later.next() == (2, "chunk") and later.next() == (3, "chunk")
     assert later.shared("u", "k") == 8 and later.shared("t", "k") is None  # a new sweep's value replaces the old
-    many = _Inbox(Pipe([("shared", "t", str(i), i) for i in range(MAX_SHARED + 5)]))
+    many = Inbox(Pipe([("shared", "t", str(i), i) for i in range(MAX_SHARED + 5)]))
     assert many.shared("t", str(MAX_SHARED - 1)) == MAX_SHARED - 1 and many.shared("t", str(MAX_SHARED)) is None
-    assert _Inbox(Pipe([])).shared("t", "k") is None
+    assert Inbox(Pipe([])).shared("t", "k") is None
 
 
 def test_workers_get_the_study_trainsets_only_when_an_axis_chooses_the_trainset(tmp_path):
