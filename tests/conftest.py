@@ -65,6 +65,18 @@ def corridor_doc() -> dict:
 
 
 @pytest.fixture(autouse=True, scope="session")
+def _kernels_loaded_first():
+    """Load (on a fresh install, compile) the compiled kernels before any test, in the main thread. Otherwise the
+    ``auto`` policy compiles them in a background thread midway through the session, and while numba compiles,
+    LLVM switches the whole process to the C locale for moments: a test reading a UTF-8 file in the locale's
+    encoding meanwhile read ASCII (a CI run failed so). Results are the same either way (``tests/tpc/test_jit.py``)."""
+    from ipeep.tpc import jit
+
+    if jit.mode() != "off":
+        jit.compile_now()
+
+
+@pytest.fixture(autouse=True, scope="session")
 def _state_folder(tmp_path_factory):
     """ipeep's record of the files it wrote (:func:`ipeep.io.output.written_record`) in a folder of the test
     session, not the user's; subprocesses inherit it."""

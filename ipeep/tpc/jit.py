@@ -19,6 +19,12 @@ Washington - New York). So the policy is chosen by the environment variable ``IP
 ``off`` (or ``IPEEP_NO_JIT=1``)
     Never compile: the pure kernels only.
 
+While numba compiles or loads the kernels, LLVM (llvmlite) switches the whole process to the C locale for
+moments. ipeep names the encoding of every file it reads or writes, but another thread of the process that reads
+or writes text in the locale's encoding at that moment (``open()`` without ``encoding=``, beside the ``auto``
+policy's background thread) gets ASCII instead of UTF-8. A program that does so can load the kernels first
+(``eager``, or :func:`compile_now`) or keep the pure ones (``off``).
+
 Where numba is missing or fails to compile, the pure kernels are used throughout (the failure is kept in
 :func:`status`).
 """
