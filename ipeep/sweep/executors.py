@@ -329,19 +329,20 @@ class PoolExecutor(Executor):
         return seq, ok, value
 
     @staticmethod
-    def _writable(worker: _Worker) -> bool:
+    def _writable(worker: _Worker) -> bool | None:
         """Whether a small message to ``worker`` goes into its pipe without waiting (the system reports the pipe
-        writable); False where that cannot be told (no ``select`` on the pipe) or the worker is gone."""
+        writable); None where that cannot be told (Windows pipes, which ``select`` does not take, or a pipe
+        already closed)."""
         try:
             return bool(select.select([], [worker.conn.fileno()], [], 0)[1])
         except (OSError, ValueError):
-            return False
+            return None
 
     def _forward(self, worker: _Worker, data: bytes) -> None:
         """Send ``data`` (a pickled shared value) to ``worker`` if that cannot block; a worker that is busy with
         a full pipe, or gone, is skipped (it computes the value itself; a gone worker is found when it owes an
         answer)."""
-        if self._writable(worker):
+        if self._writable(worker) is True:
             try:
                 worker.conn.send_bytes(data)
             except OSError:
@@ -428,10 +429,10 @@ class PoolExecutor(Executor):
         deadline = time.monotonic() + timeout_s
         running = {w.process.sentinel for w in pool}
         owing = [w.conn for w in pool]  # answers still to come are read and dropped, so no worker blocks on them
-        unstopped = list(pool)  # the stop (None) goes to a worker once its pipe has room: sending never waits
+        unstopped = list(pool)  # the stop (None) goes to a worker once its pipe has room (where that can be told)
         while running and time.monotonic() < deadline:
             for worker in list(unstopped):
-                if self._writable(worker) or not worker.process.is_alive():
+                if self._writable(worker) is not False or not worker.process.is_alive():
                     unstopped.remove(worker)
                     try:
                         worker.conn.send(None)

@@ -291,6 +291,26 @@ def test_workers_share_through_the_parent_for_one_sweep_only():
     assert shared("k") is None
 
 
+def test_where_a_pipe_s_room_cannot_be_told_nothing_is_forwarded_and_closing_stops_at_once(monkeypatch):
+    """Windows pipes are not ``select``-able: a shared value then reaches no other worker (each computes its own),
+    and closing sends the stop as it always did rather than waiting for room it cannot see."""
+    import time
+
+    from ipeep.sweep import executors
+
+    def no_select(*args):
+        raise OSError("not a socket")
+
+    pool = PoolExecutor(2)
+    monkeypatch.setattr(executors.select, "select", no_select)
+    chunks = [[{"share": "k", "value": 3}], [{"n": 1}], [{"sleep": 0.3, "ask": "k"}]]
+    assert [r["got"] for c in pool.map_unordered(chunk_share, None, chunks) for r in c] == [None] * 3
+    processes = [w.process for w in pool._pool]
+    t0 = time.monotonic()
+    pool.close(timeout_s=30.0)
+    assert time.monotonic() - t0 < 10.0 and not any(p.is_alive() for p in processes)
+
+
 def test_a_shared_value_for_a_worker_that_has_gone_does_not_break_the_pool():
     """A forward to a worker that owes nothing and has died (killed while idle) is skipped: the sweep, which
     does not need that worker, goes on."""
