@@ -220,11 +220,16 @@ FIGURE_NAMES = ("speed_distance", "energy_breakdown", "curve_speeds", "cash_flow
 when the review has what it shows (:func:`figure_jobs`)."""
 
 
+def ride_name(k: int) -> str:
+    """The name of the ride figure of the ``k``-th train with ride results (from 0)."""
+    return f"ride_{k}"
+
+
 def figure_names(trains: int, uncertainty: bool = False) -> tuple[str, ...]:
     """Every figure a review of ``trains`` trainsets (the baseline and its candidates) may draw, drawn or not,
     with the candidates' ranked sensitivity figures of a review under ``uncertainty``: the names its output
     folder is checked for before the review runs (the report has no other figure)."""
-    names = (*FIGURE_NAMES, *(f"ride_{k}" for k in range(trains)))
+    names = (*FIGURE_NAMES, *(ride_name(k) for k in range(trains)))
     if not uncertainty:
         return names
     from ipeep.review.uncertainty import tornado_name
@@ -302,7 +307,7 @@ def ride_figure_job(train: TrainReview, k: int) -> FigureJob:
         Its place among the review's trains with ride results (the figure's name).
     """
     worst = train.results["ride"]["summary"]["vertical"]["worst_vehicle"]
-    return FigureJob("ride", f"ride_{k}",
+    return FigureJob("ride", ride_name(k),
                      f"{train.name}, {worst} (highest vertical Wz): third-octave rms accelerations at top speed "
                      "against the ISO reduced-comfort boundary, Wz = 2.5 and Janeway's limits (figure 2-3)",
                      "ride_bands", (plotted_ride(train.objects["ride_top"]),), source=(train.objects["ride_top"],))
