@@ -320,9 +320,10 @@ class PoolExecutor(Executor):
             if sweep == self._sweep and key not in self._shared and len(self._shared) < MAX_SHARED:
                 self._shared.add(key)
                 data = pickle.dumps(("shared", sweep, key, value), protocol=pickle.HIGHEST_PROTOCOL)
-                for other in self._pool:
-                    if other is not worker and len(data) <= MAX_FORWARD_BYTES:
-                        self._forward(other, data)
+                if len(data) <= MAX_FORWARD_BYTES:
+                    for other in self._pool:
+                        if other is not worker:
+                            self._forward(other, data)
             return None
         seq, ok, value = message
         worker.in_flight.discard(seq)
